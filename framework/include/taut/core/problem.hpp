@@ -1,0 +1,41 @@
+#pragma once
+// The query, kept apart from the world (the Grid): which agents, where they
+// are now, where they go. A receding-horizon runner asks the same pipeline
+// many queries on one grid: starts are the agents' current cells, goals may
+// change between windows, and `horizon` bounds how many steps one window
+// plans.
+#include <cstdint>
+#include <vector>
+
+#include "taut/core/agent.hpp"
+#include "taut/core/grid.hpp"
+
+namespace taut {
+
+struct Query {
+  std::vector<Agent> agents;
+  std::vector<CellId> starts;
+  std::vector<CellId> goals;
+  std::uint64_t seed = 0;
+  // Steps to plan; 0 means "until every agent is at its goal" (up to the
+  // generator's own step cap).
+  int horizon = 0;
+  // Time of the first configuration (windows after the first start later).
+  double start_time = 0.0;
+
+  std::size_t size() const { return agents.size(); }
+  double max_radius() const;
+};
+
+// A view of one planning problem: the world and the query.
+struct Problem {
+  const Grid& grid;
+  const Query& query;
+};
+
+// Checks a query against a grid: sizes agree, starts and goals on free cells,
+// no two starts or two goals share a cell, radii in (0, 0.5). Throws
+// taut::Error(Code::InputError) naming the first offending agent.
+TAUT_API void check_query(const Grid& grid, const Query& query);
+
+}  // namespace taut

@@ -1,0 +1,51 @@
+#pragma once
+// A plugin instance's configuration: the keys of its TOML table. Every read
+// marks the key as used; after configure() the pipeline reports keys nobody
+// read (usually typos) as file:line:col errors. Wrong types and values that a
+// plugin rejects with fail() are reported the same way.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "taut/core/export.hpp"
+
+namespace taut {
+
+class TAUT_API Params {
+ public:
+  Params();  // empty: every get returns its default
+  ~Params();
+  Params(const Params&);
+  Params& operator=(const Params&);
+
+  // Parses a TOML table (the text of one plugin's table, without a header),
+  // for tests and for callers that build parameters in code.
+  static Params from_toml(std::string_view text, std::string_view source = "<params>");
+
+  const std::string& instance_id() const;
+  bool has(std::string_view key) const;
+
+  double get_double(std::string_view key, double fallback) const;  // ints accepted
+  std::int64_t get_int(std::string_view key, std::int64_t fallback) const;
+  bool get_bool(std::string_view key, bool fallback) const;
+  std::string get_string(std::string_view key, std::string fallback) const;
+  std::vector<std::string> get_strings(std::string_view key) const;
+
+  // "file:line:col" of a key (or of the table if the key is absent).
+  std::string where(std::string_view key) const;
+  // Throws Error(ConfigError, "file:line:col: <instance>.<key>: <message>").
+  [[noreturn]] void fail(std::string_view key, std::string_view message) const;
+
+  // Keys present in the table that no get_*/has call has read.
+  std::vector<std::string> unread_keys() const;
+
+  struct Impl;
+  explicit Params(std::shared_ptr<Impl> impl);
+
+ private:
+  std::shared_ptr<Impl> impl_;
+};
+
+}  // namespace taut

@@ -1,0 +1,79 @@
+#pragma once
+// A pipeline: an ordered chain of plugin instances read from a TOML file.
+//
+//   [pipeline]
+//   stages = ["graph", "generator", "smoother", "resolver"]   # instance ids
+//   radius = 0.35          # default agent radius (the CLI may override)
+//   time_limit = 60.0      # seconds for the whole run
+//   log_level = "warn"
+//   plugin_path = []       # extra plugin folders, relative to the file
+//
+//   [generator]            # one table per instance: type plus its keys
+//   type = "pibt8"
+//   ...
+//
+// Stage kinds must come in the order graph? generator smoother* resolver*.
+// Stages run in order; the first failure stops the run and names the stage.
+// The validator runs last and a plan that fails it is never reported solved.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "taut/core/deadline.hpp"
+#include "taut/core/plan.hpp"
+#include "taut/core/problem.hpp"
+#include "taut/core/validator.hpp"
+#include "taut/plugin/graph_source.hpp"
+#include "taut/runtime/registry.hpp"
+
+namespace taut {
+
+struct StageTiming {
+  std::string stage;  // instance id, or "validate"
+  double ms = 0.0;
+};
+
+struct PipelineResult {
+  Status status;      // Ok iff solved
+  bool solved = false;  // every agent at its goal and the plan validated
+  DiscretePlan raw;
+  std::vector<Trajectory> trajectories;
+  Stats stats;
+  ValidationReport validation;
+  std::vector<StageTiming> timings;
+  double total_ms = 0.0;
+};
+
+struct PipelineSettings {
+  double radius = 0.35;
+  double time_limit = 60.0;
+  std::string log_level = "warn";
+};
+
+class TAUT_API Pipeline {
+ public:
+  // Parses and configures every stage; throws Error(ConfigError or
+  // PluginError) with file:line:col. `registry` must outlive the pipeline.
+  static Pipeline from_file(const std::string& path, Registry& registry);
+  static Pipeline from_string(const std::string& toml, const std::string& source,
+                              Registry& registry);
+  Pipeline(Pipeline&&) noexcept;
+  Pipeline& operator=(Pipeline&&) noexcept;
+  ~Pipeline();
+
+  const PipelineSettings& settings() const;
+  std::vector<std::string> stage_ids() const;
+  bool has_graph_stage() const;
+
+  // Runs the graph stage (the built-in MovingAI source when there is none).
+  Grid build_graph(const GraphRequest& request, const Deadline& deadline);
+  // Runs generator, smoothers and resolvers on one query, then validates.
+  PipelineResult run(const Grid& grid, const Query& query, const Deadline& deadline);
+
+ private:
+  struct Impl;
+  explicit Pipeline(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace taut

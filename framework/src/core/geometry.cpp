@@ -1,0 +1,144 @@
+#include "taut/core/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace taut {
+
+PieceContact piece_contact(const RelativeMotion& m, double R) {
+  const double a = m.v.squaredNorm();
+  const double b = 2.0 * m.w0.dot(m.v);
+  const double c = m.w0.squaredNorm();
+  const double T = m.duration;
+  PieceContact out{};
+  out.tau_min = a > 0.0 ? std::clamp(-m.w0.dot(m.v) / a, 0.0, T) : 0.0;
+  out.min_distance = (m.w0 + out.tau_min * m.v).norm();
+  const double R2 = R * R;
+  if (c < R2) {
+    out.first_contact = 0.0;
+  } else if (a > 0.0 && out.min_distance < R) {
+    const double disc = b * b - 4.0 * a * (c - R2);
+    const double root = (-b - std::sqrt(std::max(0.0, disc))) / (2.0 * a);
+    out.first_contact = std::clamp(root, 0.0, T);
+  }
+  return out;
+}
+
+std::optional<Interval> unsafe_interval(const RelativeMotion& m, double R) {
+  const double a = m.v.squaredNorm();
+  const double c = m.w0.squaredNorm();
+  const double T = m.duration;
+  const double R2 = R * R;
+  if (a == 0.0) {
+    if (c < R2) return Interval{0.0, T};
+    return std::nullopt;
+  }
+  const double b = 2.0 * m.w0.dot(m.v);
+  const double disc = b * b - 4.0 * a * (c - R2);
+  if (disc <= 0.0) return std::nullopt;
+  const double s = std::sqrt(disc);
+  const double lo = std::max(0.0, (-b - s) / (2.0 * a));
+  const double hi = std::min(T, (-b + s) / (2.0 * a));
+  if (!(lo < hi)) return std::nullopt;
+  return Interval{lo, hi};
+}
+
+namespace {
+
+double point_square_distance(const Vec2& p, int cx, int cy) {
+  const double dx = std::max(std::abs(p.x() - cx) - 0.5, 0.0);
+  const double dy = std::max(std::abs(p.y() - cy) - 0.5, 0.0);
+  return std::hypot(dx, dy);
+}
+
+double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double len2 = d.squaredNorm();
+  const double s = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+  return (a + s * d - p).norm();
+}
+
+// Liang-Barsky: does the segment meet the closed square?
+bool segment_meets_square(const Vec2& a, const Vec2& b, int cx, int cy) {
+  double t0 = 0.0, t1 = 1.0;
+  const Vec2 d = b - a;
+  const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
+  const double q[4] = {a.x() - (cx - 0.5), (cx + 0.5) - a.x(), a.y() - (cy - 0.5),
+                       (cy + 0.5) - a.y()};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return false;
+    } else {
+      const double r = q[i] / p[i];
+      if (p[i] < 0.0) t0 = std::max(t0, r);
+      else t1 = std::min(t1, r);
+      if (t0 > t1) return false;
+    }
+  }
+  return true;
+}
+
+// Calls f(cx, cy) for every in-bounds cell whose square may lie within
+// `margin` of the segment [a, b]: one column strip at a time, so the work is
+// proportional to the segment's length, not its bounding box.
+template <class F>
+bool for_cells_near(const Grid& g, const Vec2& a, const Vec2& b, double margin, F&& f) {
+  const double xlo = std::min(a.x(), b.x()), xhi = std::max(a.x(), b.x());
+  const int cx0 = std::max(0, static_cast<int>(std::floor(xlo - margin + 0.5)));
+  const int cx1 = std::min(g.width() - 1, static_cast<int>(std::ceil(xhi + margin - 0.5)));
+  const Vec2 d = b - a;
+  for (int cx = cx0; cx <= cx1; ++cx) {
+    // The part of the segment whose x lies in the column widened by margin.
+    const double sx0 = std::max(xlo, cx - 0.5 - margin), sx1 = std::min(xhi, cx + 0.5 + margin);
+    double ylo, yhi;
+    if (d.x() == 0.0) {
+      ylo = std::min(a.y(), b.y());
+      yhi = std::max(a.y(), b.y());
+    } else {
+      const double y0 = a.y() + (sx0 - a.x()) / d.x() * d.y();
+      const double y1 = a.y() + (sx1 - a.x()) / d.x() * d.y();
+      ylo = std::min(y0, y1);
+      yhi = std::max(y0, y1);
+    }
+    const int cy0 = std::max(0, static_cast<int>(std::floor(ylo - margin + 0.5)));
+    const int cy1 = std::min(g.height() - 1, static_cast<int>(std::ceil(yhi + margin - 0.5)));
+    for (int cy = cy0; cy <= cy1; ++cy)
+      if (!f(cx, cy)) return false;
+  }
+  return true;
+}
+
+double border_clearance(const Grid& g, const Vec2& p) {
+  return std::min({p.x() + 0.5, g.width() - 0.5 - p.x(), p.y() + 0.5, g.height() - 0.5 - p.y()});
+}
+
+}  // namespace
+
+double segment_cell_distance(const Vec2& a, const Vec2& b, int cx, int cy) {
+  if (segment_meets_square(a, b, cx, cy)) return 0.0;
+  double best = std::min(point_square_distance(a, cx, cy), point_square_distance(b, cx, cy));
+  for (int sx = -1; sx <= 1; sx += 2)
+    for (int sy = -1; sy <= 1; sy += 2)
+      best = std::min(best, point_segment_distance(Vec2(cx + 0.5 * sx, cy + 0.5 * sy), a, b));
+  return best;
+}
+
+bool segment_clear(const Grid& g, const Vec2& a, const Vec2& b, double r) {
+  const double need = r - kContactTolerance;
+  if (border_clearance(g, a) < need || border_clearance(g, b) < need) return false;
+  return for_cells_near(g, a, b, r, [&](int cx, int cy) {
+    return !g.blocked(cx, cy) || segment_cell_distance(a, b, cx, cy) >= need;
+  });
+}
+
+double segment_clearance(const Grid& g, const Vec2& a, const Vec2& b, double r) {
+  double best = std::min(border_clearance(g, a), border_clearance(g, b));
+  for_cells_near(g, a, b, r + 1.0, [&](int cx, int cy) {
+    if (g.blocked(cx, cy)) best = std::min(best, segment_cell_distance(a, b, cx, cy));
+    return true;
+  });
+  return best - r;
+}
+
+}  // namespace taut

@@ -1,0 +1,50 @@
+#include "taut/core/problem.hpp"
+
+#include <algorithm>
+#include <string>
+#include <unordered_map>
+
+#include "taut/core/status.hpp"
+
+namespace taut {
+
+double Query::max_radius() const {
+  double r = 0.0;
+  for (const auto& a : agents) r = std::max(r, a.radius);
+  return r;
+}
+
+namespace {
+std::string cell_text(const Grid& g, CellId c) {
+  return "(" + std::to_string(g.x_of(c)) + ", " + std::to_string(g.y_of(c)) + ")";
+}
+}  // namespace
+
+void check_query(const Grid& grid, const Query& q) {
+  if (q.starts.size() != q.agents.size() || q.goals.size() != q.agents.size())
+    throw Error(Code::InputError, "query has " + std::to_string(q.agents.size()) + " agents but " +
+                                      std::to_string(q.starts.size()) + " starts and " +
+                                      std::to_string(q.goals.size()) + " goals");
+  std::unordered_map<CellId, std::size_t> seen_start, seen_goal;
+  for (std::size_t i = 0; i < q.agents.size(); ++i) {
+    const std::string who = "agent " + std::to_string(q.agents[i].id);
+    const double r = q.agents[i].radius;
+    if (!(r > 0.0 && r < 0.5))
+      throw Error(Code::InputError, who + ": radius " + std::to_string(r) + " outside (0, 0.5)");
+    for (auto [cell, what, seen] : {std::tuple{q.starts[i], "start", &seen_start},
+                                    std::tuple{q.goals[i], "goal", &seen_goal}}) {
+      if (cell < 0 || cell >= static_cast<CellId>(grid.size()))
+        throw Error(Code::InputError, who + ": " + what + " is outside the map");
+      if (!grid.free(cell))
+        throw Error(Code::InputError, who + ": " + what + " " + cell_text(grid, cell) +
+                                          " is on an obstacle");
+      auto [it, fresh] = seen->emplace(cell, i);
+      if (!fresh)
+        throw Error(Code::InputError, who + ": " + what + " " + cell_text(grid, cell) +
+                                          " is also agent " +
+                                          std::to_string(q.agents[it->second].id) + "'s " + what);
+    }
+  }
+}
+
+}  // namespace taut

@@ -1,0 +1,15 @@
+# Every folder under plugins/ with a CMakeLists.txt is one plugin.
+add_custom_target(taut_all_plugins)
+file(GLOB _plugin_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT _plugin_dirs)
+# -DTAUT_PLUGINS="a;b" builds only those (default: every folder).
+set(TAUT_PLUGINS "" CACHE STRING "Plugins to build (empty: all)")
+foreach(dir IN LISTS _plugin_dirs)
+  get_filename_component(leaf ${dir} NAME)
+  if(TAUT_PLUGINS AND NOT leaf IN_LIST TAUT_PLUGINS)
+    continue()
+  endif()
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,47 @@
+include(GoogleTest)
+
+# Helpers shared by the tests (map builders, trajectory checks): tests/common.
+file(GLOB _common CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
+add_library(taut_test_support STATIC ${_common} ${CMAKE_CURRENT_SOURCE_DIR}/common/empty.cpp)
+target_include_directories(taut_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(taut_test_support PUBLIC taut GTest::gtest)
+
+# taut_add_test(<name> SOURCES <src>... [LIBRARIES <lib>...])
+# One executable per test file; every TEST is its own CTest test. Tests run
+# from the source root so that paths like maps/... and configs/... resolve.
+function(taut_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE taut GTest::gtest GTest::gtest_main ${ARG_LIBRARIES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    TAUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TAUT_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    TAUT_PLUGIN_DIR="${TAUT_PLUGIN_OUTPUT_DIRECTORY}"
+    TAUT_CLI="${PROJECT_BINARY_DIR}/bin/taut")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  add_dependencies(${name} taut_all_plugins)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+# tests/unit/<x>_test.cpp: framework unit tests, one executable each.
+file(GLOB _unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+foreach(src IN LISTS _unit_tests)
+  get_filename_component(stem ${src} NAME_WE)
+  taut_add_test(unit_${stem} SOURCES ${src} LIBRARIES taut_test_support)
+endforeach()
+
+# tests/plugins/<plugin>/ and tests/integration/ bring their own CMakeLists.txt.
+file(GLOB _test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*
+     ${CMAKE_CURRENT_SOURCE_DIR}/integration ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+list(SORT _test_dirs)
+foreach(dir IN LISTS _test_dirs)
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    get_filename_component(leaf ${dir} NAME)
+    if(dir MATCHES "/plugins/" AND NOT TARGET taut_plugin_${leaf})
+      continue()  # plugin not built in this tree
+    endif()
+    add_subdirectory(${dir})
+  endif()
+endforeach()
