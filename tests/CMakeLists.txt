@@ -2,7 +2,7 @@ include(GoogleTest)
 
 # Helpers shared by the tests (map builders, trajectory checks): tests/common.
 file(GLOB _common CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
-add_library(taut_test_support STATIC ${_common} ${CMAKE_CURRENT_SOURCE_DIR}/common/empty.cpp)
+add_library(taut_test_support STATIC ${_common})
 target_include_directories(taut_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(taut_test_support PUBLIC taut GTest::gtest)
 
@@ -18,12 +18,16 @@ function(taut_add_test name)
     TAUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TAUT_BINARY_DIR="${PROJECT_BINARY_DIR}"
     TAUT_PLUGIN_DIR="${TAUT_PLUGIN_OUTPUT_DIRECTORY}"
-    TAUT_CLI="${PROJECT_BINARY_DIR}/bin/taut")
+    TAUT_CLI="${PROJECT_BINARY_DIR}/bin/taut"
+    TAUT_MOCK_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/fixtures/plugins")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-  add_dependencies(${name} taut_all_plugins)
+  add_dependencies(${name} taut_all_plugins taut_mock_plugins)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
+
+# Mock plugins (real shared objects) for the registry and pipeline tests.
+add_subdirectory(fixtures)
 
 # tests/unit/<x>_test.cpp: framework unit tests, one executable each.
 file(GLOB _unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
@@ -34,7 +38,7 @@ endforeach()
 
 # tests/plugins/<plugin>/ and tests/integration/ bring their own CMakeLists.txt.
 file(GLOB _test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*
-     ${CMAKE_CURRENT_SOURCE_DIR}/integration ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+     ${CMAKE_CURRENT_SOURCE_DIR}/integration)
 list(SORT _test_dirs)
 foreach(dir IN LISTS _test_dirs)
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)

@@ -15,6 +15,7 @@ PieceContact piece_contact(const RelativeMotion& m, double R) {
   out.tau_min = a > 0.0 ? std::clamp(-m.w0.dot(m.v) / a, 0.0, T) : 0.0;
   out.min_distance = (m.w0 + out.tau_min * m.v).norm();
   const double R2 = R * R;
+  if (R <= 0.0) return out;  // no distance is below a non-positive R
   if (c < R2) {
     out.first_contact = 0.0;
   } else if (a > 0.0 && out.min_distance < R) {
@@ -30,6 +31,7 @@ std::optional<Interval> unsafe_interval(const RelativeMotion& m, double R) {
   const double c = m.w0.squaredNorm();
   const double T = m.duration;
   const double R2 = R * R;
+  if (R <= 0.0) return std::nullopt;
   if (a == 0.0) {
     if (c < R2) return Interval{0.0, T};
     return std::nullopt;

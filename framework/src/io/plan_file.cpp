@@ -1,9 +1,301 @@
-// Placeholder until the plan file lands; see plan_file.hpp.
+// The taut plan file (JSON, see plan_file.hpp).
+//
+// Numbers are written in the shortest form that reads back to the same
+// double. JSON has no NaN or infinity: such a number is written as null; a
+// null stats entry reads back as NaN. One agent per line keeps large plans
+// readable and diffable.
 #include "taut/io/plan_file.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+
 #include "taut/core/status.hpp"
+#include "text_file.hpp"
+
 namespace taut {
-std::string plan_to_json(const PlanFile&) { throw Error(Code::InternalError, "not implemented yet"); }
-void write_plan_file(const PlanFile&, const std::string&) { throw Error(Code::InternalError, "not implemented yet"); }
-PlanFile read_plan_file(const std::string&) { throw Error(Code::InternalError, "not implemented yet"); }
-void write_file_atomically(const std::string&, const std::string&) { throw Error(Code::InternalError, "not implemented yet"); }
+
+namespace {
+
+using Json = nlohmann::json;
+using OrderedJson = nlohmann::ordered_json;
+
+constexpr const char* kFormat = "taut-plan";
+constexpr int kVersion = 1;
+
+// ---- writing ----------------------------------------------------------------
+
+std::string dump(const OrderedJson& j, int indent = -1) {
+  return j.dump(indent, ' ', false, OrderedJson::error_handler_t::replace);
+}
+
+template <typename T>
+void append_number(std::string& out, T v) {
+  if constexpr (std::is_floating_point_v<T>) {
+    if (!std::isfinite(v)) {
+      out += "null";
+      return;
+    }
+  }
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
+  out.append(buf, res.ptr);
+}
+
+void append_cell(std::string& out, Cell c) {
+  out += '[';
+  append_number(out, c.x);
+  out += ',';
+  append_number(out, c.y);
+  out += ']';
+}
+
+void append_agent(std::string& out, const PlanFile& plan, std::size_t i) {
+  out += "{\"id\":";
+  append_number(out, plan.agents[i].id);
+  out += ",\"radius\":";
+  append_number(out, plan.agents[i].radius);
+  out += ",\"start\":";
+  append_cell(out, plan.starts[i]);
+  out += ",\"goal\":";
+  append_cell(out, plan.goals[i]);
+  out += ",\"path\":[";
+  if (i < plan.trajectories.size()) {
+    const auto& w = plan.trajectories[i].waypoints;
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      out += k ? ",[" : "[";
+      append_number(out, w[k].t);
+      out += ',';
+      append_number(out, w[k].x);
+      out += ',';
+      append_number(out, w[k].y);
+      out += ']';
+    }
+  }
+  out += "]}";
+}
+
+OrderedJson stats_json(const PlanFile& plan) {
+  OrderedJson s;
+  s["solved"] = plan.solved;
+  for (const auto& [key, value] : plan.stats) {
+    if (key == "solved" || key == "timings_ms")
+      throw Error(Code::InternalError, "plan stats: '" + key + "' is a reserved name");
+    s[key] = value;
+  }
+  OrderedJson t = OrderedJson::object();
+  for (const auto& [key, value] : plan.timings_ms) t[key] = value;
+  s["timings_ms"] = std::move(t);
+  return s;
+}
+
+// ---- reading ----------------------------------------------------------------
+
+// Reports "file: where: what".
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    throw Error(Code::InputError, file_ + ": " + (where.empty() ? "" : where + ": ") + what);
+  }
+  const Json& member(const Json& obj, const char* key, const std::string& where) const {
+    auto it = obj.find(key);
+    if (it == obj.end()) fail(where, std::string("missing \"") + key + "\"");
+    return *it;
+  }
+  int integer(const Json& v, const std::string& where) const {
+    constexpr long long lo = std::numeric_limits<int>::min(), hi = std::numeric_limits<int>::max();
+    if (!v.is_number_integer()) fail(where, "expected an integer, got " + v.dump());
+    if (v.is_number_unsigned() ? v.get<unsigned long long>() > hi
+                               : (v.get<long long>() < lo || v.get<long long>() > hi))
+      fail(where, "integer " + v.dump() + " out of range");
+    return v.get<int>();
+  }
+  double number(const Json& v, const std::string& where) const {
+    if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();  // written for NaN
+    if (!v.is_number()) fail(where, "expected a number, got " + v.dump());
+    return v.get<double>();
+  }
+  Cell cell(const Json& v, const std::string& where, int width, int height) const {
+    if (!v.is_array() || v.size() != 2) fail(where, "expected [x, y], got " + v.dump());
+    const Cell c{integer(v[0], where + "[0]"), integer(v[1], where + "[1]")};
+    if (c.x < 0 || c.y < 0 || c.x >= width || c.y >= height)
+      fail(where, "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ") is outside the " +
+                      std::to_string(width) + "x" + std::to_string(height) + " map");
+    return c;
+  }
+
+ private:
+  std::string file_;
+};
+
+std::string agent_where(std::size_t i) { return "agents[" + std::to_string(i) + "]"; }
+
+Trajectory read_path(const Reader& r, const Json& path, const std::string& where) {
+  Trajectory traj;
+  traj.waypoints.reserve(path.size());
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const Json& p = path[k];
+    const std::string at = where + "[" + std::to_string(k) + "]";
+    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
+      r.fail(at, "expected [t, x, y], got " + p.dump());
+    const Waypoint w{p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
+    if (!traj.waypoints.empty() && !(w.t > traj.waypoints.back().t))
+      r.fail(at, "t " + p[0].dump() + " does not increase (previous t " + path[k - 1][0].dump() + ")");
+    traj.waypoints.push_back(w);
+  }
+  return traj;
+}
+
+// Parses the file. Each agent's "path" becomes a Trajectory in `paths` as
+// soon as it is read and a binary marker in the tree (JSON text cannot hold
+// one), so a large plan never sits in memory as a tree of numbers.
+Json parse(const std::string& text, const std::string& file, const Reader& r,
+           std::vector<Trajectory>& paths) {
+  using Event = Json::parse_event_t;
+  std::string top_key, agent_key;
+  bool in_agents = false;
+  std::size_t agent = 0;  // index of the next element of "agents"
+  const auto on_event = [&](int depth, Event event, Json& parsed) {
+    if (event == Event::key && depth == 1) {
+      top_key = parsed.get<std::string>();
+      in_agents = false;
+    } else if (event == Event::array_start && depth == 1) {
+      in_agents = top_key == "agents";
+      agent = 0;
+    } else if (in_agents && depth == 2 &&
+               (event == Event::object_start || event == Event::array_start || event == Event::value)) {
+      ++agent;
+      agent_key.clear();
+    } else if (in_agents && event == Event::key && depth == 3) {
+      agent_key = parsed.get<std::string>();
+    } else if (in_agents && event == Event::array_end && depth == 3 && agent_key == "path") {
+      if (paths.size() < agent) paths.resize(agent);
+      paths[agent - 1] = read_path(r, parsed, agent_where(agent - 1) + ".path");
+      parsed = Json::binary({});
+    }
+    return true;
+  };
+  try {
+    return Json::parse(text, on_event);
+  } catch (const Json::parse_error& e) {
+    // e.byte counts the characters read, the offending one included.
+    const std::size_t offset = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+    std::size_t line = 1, line_start = 0;
+    for (std::size_t i = 0; i < offset; ++i)
+      if (text[i] == '\n') ++line, line_start = i + 1;
+    // nlohmann's message without its "[json.exception...] parse error at ...: " prefix.
+    std::string reason = e.what();
+    if (const auto at = reason.find("parse error"); at != std::string::npos)
+      if (const auto colon = reason.find(": ", at); colon != std::string::npos) reason.erase(0, colon + 2);
+    throw Error(Code::InputError, file + ":" + std::to_string(line) + ":" +
+                                      std::to_string(offset - line_start + 1) + ": " + reason);
+  }
+}
+
+void read_agent(const Reader& r, const Json& a, std::size_t i, std::vector<Trajectory>& paths,
+                PlanFile& plan) {
+  const std::string where = agent_where(i);
+  if (!a.is_object()) r.fail(where, "expected an object");
+  Agent agent;
+  agent.id = r.integer(r.member(a, "id", where), where + ".id");
+  if (!r.member(a, "radius", where).is_number()) r.fail(where + ".radius", "expected a number");
+  agent.radius = r.number(a["radius"], where + ".radius");
+  if (!(agent.radius > 0.0 && agent.radius < 0.5))
+    r.fail(where + ".radius", std::to_string(agent.radius) + " is outside (0, 0.5)");
+  plan.starts.push_back(r.cell(r.member(a, "start", where), where + ".start", plan.width, plan.height));
+  plan.goals.push_back(r.cell(r.member(a, "goal", where), where + ".goal", plan.width, plan.height));
+  if (!r.member(a, "path", where).is_binary()) r.fail(where + ".path", "expected an array of [t, x, y]");
+  plan.agents.push_back(agent);
+  plan.trajectories.push_back(std::move(paths[i]));
+}
+
+void read_stats(const Reader& r, const Json& stats, PlanFile& plan) {
+  if (!stats.is_object()) r.fail("stats", "expected an object");
+  for (const auto& [key, value] : stats.items()) {
+    const std::string where = "stats." + key;
+    if (key == "solved") {
+      if (!value.is_boolean()) r.fail(where, "expected true or false, got " + value.dump());
+      plan.solved = value.get<bool>();
+    } else if (key == "timings_ms") {
+      if (!value.is_object()) r.fail(where, "expected an object");
+      for (const auto& [stage, ms] : value.items()) plan.timings_ms[stage] = r.number(ms, where + "." + stage);
+    } else if (value.is_number() || value.is_null()) {
+      plan.stats[key] = r.number(value, where);
+    }
+    // Entries of other types come from later versions; they are skipped.
+  }
+}
+
+}  // namespace
+
+std::string plan_to_json(const PlanFile& plan) {
+  const std::size_t n = plan.agents.size();
+  if (plan.starts.size() != n || plan.goals.size() != n ||
+      (!plan.trajectories.empty() && plan.trajectories.size() != n))
+    throw Error(Code::InternalError, "plan has " + std::to_string(n) + " agents but " +
+                                         std::to_string(plan.starts.size()) + " starts, " +
+                                         std::to_string(plan.goals.size()) + " goals and " +
+                                         std::to_string(plan.trajectories.size()) + " trajectories");
+  std::string out = "{\n  \"format\": \"";
+  out += kFormat;
+  out += "\",\n  \"version\": " + std::to_string(kVersion);
+  out += ",\n  \"map\": " + dump(OrderedJson(plan.map));
+  out += ",\n  \"width\": " + std::to_string(plan.width);
+  out += ",\n  \"height\": " + std::to_string(plan.height);
+  out += ",\n  \"agents\": [";
+  for (std::size_t i = 0; i < n; ++i) {
+    out += i ? ",\n    " : "\n    ";
+    append_agent(out, plan, i);
+  }
+  out += n ? "\n  ],\n  \"stats\": " : "],\n  \"stats\": ";
+  std::string stats = dump(stats_json(plan), 2);
+  for (std::size_t at = stats.find('\n'); at != std::string::npos; at = stats.find('\n', at + 3))
+    stats.replace(at, 1, "\n  ");
+  out += stats;
+  out += "\n}\n";
+  return out;
+}
+
+void write_plan_file(const PlanFile& plan, const std::string& path) {
+  write_file_atomically(path, plan_to_json(plan));
+}
+
+PlanFile read_plan_file(const std::string& path) {
+  const Reader r(path);
+  std::vector<Trajectory> paths;
+  const Json j = parse(io_detail::read_text_file(path), path, r, paths);
+  if (!j.is_object()) r.fail("", "expected a JSON object");
+  const Json& format = r.member(j, "format", "");
+  if (format != kFormat) r.fail("format", "not a taut plan file (format is " + format.dump() + ")");
+  const Json& version = r.member(j, "version", "");
+  if (version != kVersion)
+    r.fail("version", "unsupported version " + version.dump() + " (this build reads version " +
+                          std::to_string(kVersion) + ")");
+  PlanFile plan;
+  if (auto it = j.find("map"); it != j.end()) {
+    if (!it->is_string()) r.fail("map", "expected a string, got " + it->dump());
+    plan.map = it->get<std::string>();
+  }
+  plan.width = r.integer(r.member(j, "width", ""), "width");
+  plan.height = r.integer(r.member(j, "height", ""), "height");
+  if (plan.width <= 0 || plan.height <= 0)
+    r.fail("", "map size " + std::to_string(plan.width) + "x" + std::to_string(plan.height) +
+                   " is not positive");
+  const Json& agents = r.member(j, "agents", "");
+  if (!agents.is_array()) r.fail("agents", "expected an array");
+  paths.resize(agents.size());
+  std::set<int> ids;
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    read_agent(r, agents[i], i, paths, plan);
+    if (!ids.insert(plan.agents.back().id).second)
+      r.fail(agent_where(i) + ".id", "id " + std::to_string(plan.agents.back().id) + " appears twice");
+  }
+  if (auto it = j.find("stats"); it != j.end()) read_stats(r, *it, plan);
+  return plan;
+}
+
 }  // namespace taut

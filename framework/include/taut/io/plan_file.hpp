@@ -33,7 +33,8 @@ struct PlanFile {
 TAUT_API std::string plan_to_json(const PlanFile& plan);
 // Writes to a temporary file beside `path`, then renames it into place.
 TAUT_API void write_plan_file(const PlanFile& plan, const std::string& path);
-// Throws Error(InputError, "file:line: ...") on malformed input.
+// Throws Error(InputError) on malformed input: "file:line:col: ..." for JSON
+// syntax, "file: agents[3].path[2]: ..." for content in the wrong shape.
 TAUT_API PlanFile read_plan_file(const std::string& path);
 
 // Writes `text` to `path` atomically (temporary file in the same folder,

@@ -70,8 +70,9 @@ class TAUT_API Pipeline {
   // Runs generator, smoothers and resolvers on one query, then validates.
   PipelineResult run(const Grid& grid, const Query& query, const Deadline& deadline);
 
- private:
   struct Impl;
+
+ private:
   explicit Pipeline(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

@@ -47,6 +47,10 @@ class TAUT_API Registry {
   std::vector<PluginInfo> plugins() const;
   const std::vector<BrokenPlugin>& broken() const;
   bool has(std::string_view type) const;
+  // "unknown plugin type 'x'; known types: ...", with a hint when modules were refused.
+  std::string unknown_type_message(std::string_view type) const;
+  // The plugin providing `type`, or null.
+  const PluginInfo* find(std::string_view type) const;
 
   // A new instance of `type`, which must be of `kind`. Throws Error(PluginError)
   // naming the type and, when unknown, the broken modules seen.

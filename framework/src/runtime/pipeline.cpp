@@ -1,0 +1,186 @@
+// Runs the stages of a pipeline on one query, times each, and validates the
+// result. A plan that fails validation is never reported as solved.
+#include "taut/runtime/pipeline.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+
+#include "pipeline_impl.hpp"
+
+namespace taut {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Runs one plugin call; turns exceptions into a Status naming the stage.
+template <class F>
+Status guarded(const std::string& stage, const std::string& type, F&& call) {
+  Status st;
+  try {
+    st = call();
+  } catch (const Error& e) {
+    st = Status::error(e.code(), e.what());
+  } catch (const std::bad_alloc&) {
+    st = Status::error(Code::OutOfMemory, "out of memory");
+  } catch (const std::exception& e) {
+    st = Status::error(Code::PluginError, "plugin '" + type + "' threw: " + e.what());
+  } catch (...) {
+    st = Status::error(Code::PluginError, "plugin '" + type + "' threw an unknown exception");
+  }
+  if (!st.ok() && st.stage.empty()) st.stage = stage;
+  return st;
+}
+
+std::string describe_failure(const ValidationReport& v) {
+  std::ostringstream os;
+  os << "plan failed validation: " << v.conflicts.size() << " colliding pair(s), "
+     << v.obstacles.size() << " obstacle hit(s), " << v.malformed.size() << " malformed trajectory(ies)";
+  if (!v.conflicts.empty())
+    os << "; first: agents " << v.conflicts.front().a << " and " << v.conflicts.front().b
+       << " at t=" << v.conflicts.front().first_contact;
+  else if (!v.obstacles.empty())
+    os << "; first: agent " << v.obstacles.front().agent << " at t=" << v.obstacles.front().time;
+  return os.str();
+}
+
+// Starts must stay starts; goals must be reached when the generator said so.
+std::string check_endpoints(const Grid& grid, const Query& q, const std::vector<Trajectory>& trajs,
+                            bool reached_goals) {
+  if (trajs.size() != q.size()) return "stage returned " + std::to_string(trajs.size()) +
+                                       " trajectories for " + std::to_string(q.size()) + " agents";
+  for (std::size_t i = 0; i < trajs.size(); ++i) {
+    if (trajs[i].empty()) return "agent " + std::to_string(i) + " has an empty trajectory";
+    if ((trajs[i].waypoints.front().pos() - cell_centre(grid, q.starts[i])).norm() > 1e-9)
+      return "agent " + std::to_string(i) + " does not start at its start cell";
+    if (reached_goals && (trajs[i].waypoints.back().pos() - cell_centre(grid, q.goals[i])).norm() > 1e-9)
+      return "agent " + std::to_string(i) + " does not end at its goal";
+  }
+  return {};
+}
+
+}  // namespace
+
+Pipeline::Pipeline(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Pipeline::Pipeline(Pipeline&&) noexcept = default;
+Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
+Pipeline::~Pipeline() = default;
+
+Pipeline Pipeline::from_string(const std::string& toml, const std::string& source, Registry& registry) {
+  return Pipeline(build_pipeline(toml, source, registry));
+}
+
+Pipeline Pipeline::from_file(const std::string& path, Registry& registry) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(Code::ConfigError, path + ": cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return from_string(ss.str(), path, registry);
+}
+
+const PipelineSettings& Pipeline::settings() const { return impl_->settings; }
+
+std::vector<std::string> Pipeline::stage_ids() const {
+  std::vector<std::string> ids{impl_->graph_id};
+  for (const auto& s : impl_->stages) ids.push_back(s.id);
+  return ids;
+}
+
+bool Pipeline::has_graph_stage() const { return impl_->has_graph_stage; }
+
+Grid Pipeline::build_graph(const GraphRequest& request, const Deadline& deadline) {
+  Grid grid;
+  Status st = guarded(impl_->graph_id, "graph",
+                      [&] { return impl_->graph->build(request, grid, deadline); });
+  if (!st.ok()) throw Error(st.code, st.describe());
+  return grid;
+}
+
+PipelineResult Pipeline::run(const Grid& grid, const Query& query, const Deadline& outer) {
+  const auto t_start = Clock::now();
+  const Deadline deadline = outer.within(impl_->settings.time_limit);
+  PipelineResult r;
+  const Problem problem{grid, query};
+  auto finish = [&] {
+    r.total_ms = ms_since(t_start);
+    return r;
+  };
+  try {
+    check_query(grid, query);
+  } catch (const Error& e) {
+    r.status = Status::error(e.code(), e.what());
+    return finish();
+  }
+  bool have_trajectories = false;
+  for (Stage& s : impl_->stages) {
+    const auto t0 = Clock::now();
+    Status st;
+    if (s.kind == PluginKind::Generator) {
+      auto* g = static_cast<ConfigurationGenerator*>(s.plugin.get());
+      st = guarded(s.id, s.type, [&] { return g->generate(problem, r.raw, deadline, r.stats); });
+    } else {
+      if (!have_trajectories) {
+        r.trajectories = to_trajectories(grid, r.raw, query.start_time);
+        have_trajectories = true;
+      }
+      if (s.kind == PluginKind::Smoother) {
+        auto* sm = static_cast<Smoother*>(s.plugin.get());
+        st = guarded(s.id, s.type,
+                     [&] { return sm->smooth(problem, r.raw, r.trajectories, r.stats, deadline); });
+      } else {
+        auto* rs = static_cast<ConflictResolver*>(s.plugin.get());
+        st = guarded(s.id, s.type,
+                     [&] { return rs->resolve(problem, r.raw, r.trajectories, r.stats, deadline); });
+      }
+      if (st.ok()) {
+        if (std::string why = check_endpoints(grid, query, r.trajectories, r.raw.reached_goals);
+            !why.empty())
+          st = Status{Code::PluginError, why, s.id};
+      }
+    }
+    r.timings.push_back({s.id, ms_since(t0)});
+    if (!st.ok()) {
+      r.status = st;
+      return finish();
+    }
+  }
+  if (!have_trajectories) r.trajectories = to_trajectories(grid, r.raw, query.start_time);
+
+  const auto t0 = Clock::now();
+  std::vector<double> radii;
+  for (const Agent& a : query.agents) radii.push_back(a.radius);
+  r.validation = validate(grid, r.trajectories, radii);
+  r.timings.push_back({"validate", ms_since(t0)});
+
+  double makespan = 0.0, soc = 0.0, length = 0.0;
+  for (const Trajectory& t : r.trajectories) {
+    makespan = std::max(makespan, t.end_time() - query.start_time);
+    soc += t.end_time() - query.start_time;
+    length += t.length();
+  }
+  r.stats["makespan"] = makespan;
+  r.stats["sum_of_costs"] = soc;
+  r.stats["length"] = length;
+
+  if (!r.validation.ok()) {
+    r.status = Status{Code::InvalidPlan, describe_failure(r.validation), "validate"};
+  } else if (!r.raw.reached_goals) {
+    std::size_t away = 0;
+    if (!r.raw.configs.empty())
+      for (std::size_t i = 0; i < query.size(); ++i) away += r.raw.configs.back()[i] != query.goals[i];
+    r.status = Status::error(Code::NoSolution,
+                             "generator stopped after " + std::to_string(r.raw.steps()) + " steps with " +
+                                 std::to_string(away) + " agent(s) not at their goals");
+    r.status.stage = impl_->stages.empty() ? "" : impl_->stages.front().id;
+  } else {
+    r.solved = true;
+  }
+  return finish();
+}
+
+}  // namespace taut

@@ -1,0 +1,334 @@
+// The plan file (JSON) and atomic file writes.
+#include "taut/io/plan_file.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "taut/core/status.hpp"
+
+namespace fs = std::filesystem;
+using namespace taut;
+
+namespace {
+
+const std::string kFixtures = "tests/fixtures/io/";
+
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() /
+            ("taut_plan_file_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(file(name), std::ios::binary) << text;
+    return file(name);
+  }
+  std::vector<std::string> listing() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(path_)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+ private:
+  fs::path path_;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+template <typename F>
+std::string input_error(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Code::InputError) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "no error thrown";
+  return "";
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+PlanFile sample_plan() {
+  PlanFile p;
+  p.map = "warehouse \"east\".map";
+  p.width = 7;
+  p.height = 4;
+  p.agents = {{0, 0.35}, {3, 0.1 + 0.2}};
+  p.starts = {{0, 0}, {6, 3}};
+  p.goals = {{6, 0}, {1, 2}};
+  Trajectory a, b;
+  a.waypoints = {{0.0, 0.0, 0.0}, {1.0 / 3.0, 0.1, 1e-17}, {std::sqrt(2.0), std::numbers::pi, 0.7}, {5.0, 6.0, 0.0}};
+  b.waypoints = {{2.0, 6.0, 3.0}};
+  p.trajectories = {a, b};
+  p.solved = true;
+  p.stats = {{"makespan", 5.0}, {"sum_of_costs", 7.0}, {"length", 12.345678901234567}, {"tiny", 4.9e-324}};
+  p.timings_ms = {{"generate", 0.123456789}, {"total", 1e300}};
+  return p;
+}
+
+void expect_same(const PlanFile& a, const PlanFile& b) {
+  EXPECT_EQ(a.map, b.map);
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  ASSERT_EQ(a.agents.size(), b.agents.size());
+  for (std::size_t i = 0; i < a.agents.size(); ++i) {
+    EXPECT_EQ(a.agents[i].id, b.agents[i].id);
+    EXPECT_EQ(a.agents[i].radius, b.agents[i].radius);  // bit-exact
+    EXPECT_EQ(a.starts[i], b.starts[i]);
+    EXPECT_EQ(a.goals[i], b.goals[i]);
+    const auto& wa = a.trajectories[i].waypoints;
+    const auto& wb = b.trajectories[i].waypoints;
+    ASSERT_EQ(wa.size(), wb.size());
+    for (std::size_t k = 0; k < wa.size(); ++k) {
+      EXPECT_EQ(wa[k].t, wb[k].t);
+      EXPECT_EQ(wa[k].x, wb[k].x);
+      EXPECT_EQ(wa[k].y, wb[k].y);
+    }
+  }
+  EXPECT_EQ(a.solved, b.solved);
+  EXPECT_EQ(a.stats, b.stats);
+  EXPECT_EQ(a.timings_ms, b.timings_ms);
+}
+
+// A valid plan file text with `from` replaced by `to`.
+std::string edited(const std::string& from, const std::string& to) {
+  std::string text = slurp(kFixtures + "two_agents.plan.json");
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST(PlanFile, JsonLayout) {
+  const nlohmann::json j = nlohmann::json::parse(plan_to_json(sample_plan()));
+  EXPECT_EQ(j["format"], "taut-plan");
+  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["map"], "warehouse \"east\".map");
+  EXPECT_EQ(j["width"], 7);
+  EXPECT_EQ(j["height"], 4);
+  ASSERT_EQ(j["agents"].size(), 2u);
+  const auto& a = j["agents"][1];
+  EXPECT_EQ(a["id"], 3);
+  EXPECT_EQ(a["start"], nlohmann::json::parse("[6, 3]"));
+  EXPECT_EQ(a["goal"], nlohmann::json::parse("[1, 2]"));
+  EXPECT_EQ(a["path"], nlohmann::json::parse("[[2.0, 6.0, 3.0]]"));
+  EXPECT_EQ(j["agents"][0]["path"].size(), 4u);
+  EXPECT_EQ(j["agents"][0]["path"][3], nlohmann::json::parse("[5, 6, 0]"));
+  EXPECT_EQ(j["stats"]["solved"], true);
+  EXPECT_EQ(j["stats"]["makespan"], 5.0);
+  EXPECT_TRUE(j["stats"]["timings_ms"]["generate"].is_number());
+  EXPECT_EQ(j["stats"]["timings_ms"].size(), 2u);
+}
+
+TEST(PlanFile, RoundTripIsExact) {
+  TempDir dir;
+  const PlanFile p = sample_plan();
+  const std::string path = dir.file("plan.json");
+  write_plan_file(p, path);
+  expect_same(p, read_plan_file(path));
+  EXPECT_EQ(dir.listing(), std::vector<std::string>{"plan.json"});  // no temporary left
+  // Writing again replaces the file.
+  PlanFile q = p;
+  q.solved = false;
+  q.trajectories[1].waypoints.push_back({3.5, 5.0, 3.0});
+  write_plan_file(q, path);
+  expect_same(q, read_plan_file(path));
+  EXPECT_EQ(dir.listing(), std::vector<std::string>{"plan.json"});
+}
+
+TEST(PlanFile, EmptyPlanAndNonFiniteStats) {
+  TempDir dir;
+  PlanFile p;
+  p.map = "m";
+  p.width = 2;
+  p.height = 1;
+  p.stats["broken"] = std::nan("");
+  write_plan_file(p, dir.file("empty.json"));
+  const PlanFile r = read_plan_file(dir.file("empty.json"));
+  EXPECT_TRUE(r.agents.empty());
+  EXPECT_FALSE(r.solved);
+  ASSERT_EQ(r.stats.count("broken"), 1u);
+  EXPECT_TRUE(std::isnan(r.stats.at("broken")));
+}
+
+TEST(PlanFile, InconsistentPlanIsRefused) {
+  PlanFile p = sample_plan();
+  p.goals.pop_back();
+  EXPECT_THROW(plan_to_json(p), Error);
+  p = sample_plan();
+  p.stats["solved"] = 1.0;
+  EXPECT_THROW(plan_to_json(p), Error);
+}
+
+TEST(PlanFile, ReadsHandWrittenFile) {
+  const PlanFile p = read_plan_file(kFixtures + "two_agents.plan.json");
+  EXPECT_EQ(p.map, "five_by_three.map");
+  EXPECT_EQ(p.width, 5);
+  EXPECT_EQ(p.height, 3);
+  ASSERT_EQ(p.agents.size(), 2u);
+  EXPECT_EQ(p.agents[1].id, 7);
+  EXPECT_EQ(p.agents[1].radius, 0.25);
+  EXPECT_EQ(p.starts[0], (Cell{0, 0}));
+  EXPECT_EQ(p.goals[0], (Cell{3, 2}));
+  ASSERT_EQ(p.trajectories[0].waypoints.size(), 4u);
+  EXPECT_EQ(p.trajectories[0].waypoints[2].t, 2.5);
+  EXPECT_EQ(p.trajectories[0].waypoints[2].x, 2.0);
+  EXPECT_EQ(p.trajectories[0].waypoints[2].y, 1.25);
+  EXPECT_TRUE(p.solved);
+  EXPECT_EQ(p.stats, (Stats{{"makespan", 4.0}, {"length", 3.75}}));
+  EXPECT_EQ(p.timings_ms.at("total"), 12.25);
+}
+
+TEST(PlanFile, SyntaxErrorGivesLineAndColumn) {
+  TempDir dir;
+  // Line 3 of the fixture is `  "version": 1,`; drop its colon.
+  const std::string path = dir.write("bad.json", edited("\"version\": 1", "\"version\" 1"));
+  const std::string msg = input_error([&] { read_plan_file(path); });
+  EXPECT_EQ(msg.rfind(path + ":3:13:", 0), 0u) << msg;
+  const std::string cut = dir.write("cut.json", slurp(kFixtures + "two_agents.plan.json").substr(0, 60));
+  EXPECT_EQ(input_error([&] { read_plan_file(cut); }).rfind(cut + ":", 0), 0u);
+}
+
+TEST(PlanFile, StructureErrorsNameFileAndPlace) {
+  TempDir dir;
+  struct Case {
+    std::string from, to;
+    std::vector<std::string> what;
+  };
+  const Case cases[] = {
+      {"\"agents\"", "\"robots\"", {"missing \"agents\""}},
+      {"\"taut-plan\"", "\"other\"", {"format", "\"other\""}},
+      {"\"version\": 1", "\"version\": 2", {"version 2"}},
+      {"[1, 0, 1]", "[1, 0]", {"agents[0].path[1]", "[t, x, y]"}},
+      {"[1, 0, 1]", "[1, \"0\", 1]", {"agents[0].path[1]", "[t, x, y]"}},
+      {"[2.5, 2, 1.25]", "[1, 2, 1.25]", {"agents[0].path[2]", "does not increase"}},
+      {"[0, 4, 1]]", "[0, 4, 1], [0, 4, 1]]", {"agents[1].path[1]", "does not increase"}},
+      {"\"id\": 7", "\"id\": 0", {"agents[1].id", "twice"}},
+      {"\"id\": 7", "\"ident\": 7", {"agents[1]", "missing \"id\""}},
+      {"\"radius\": 0.25", "\"radius\": 0.5", {"agents[1].radius"}},
+      {"\"goal\": [3, 2]", "\"goal\": [5, 2]", {"agents[0].goal", "outside"}},
+      {"\"start\": [4, 1]", "\"start\": [4]", {"agents[1].start", "[x, y]"}},
+      {"\"solved\": true", "\"solved\": 1", {"stats.solved"}},
+      {"\"width\": 5", "\"width\": \"5\"", {"width", "integer"}},
+      {"[[0, 4, 1]]", "5", {"agents[1].path", "expected an array"}},
+      {"\"agents\": [", "\"agents\": [7, ", {"agents[0]", "expected an object"}},
+      {"\"path\": [[0, 0, 0]", "\"path\": [[0, 0, null]", {"agents[0].path[0]", "[t, x, y]"}},
+  };
+  for (const Case& c : cases) {
+    const std::string path = dir.write("bad.json", edited(c.from, c.to));
+    const std::string msg = input_error([&] { read_plan_file(path); });
+    EXPECT_EQ(msg.rfind(path + ": ", 0), 0u) << c.to << " -> " << msg;
+    for (const auto& w : c.what) EXPECT_TRUE(contains(msg, w)) << c.to << " -> " << msg;
+  }
+  const std::string msg = input_error([] { read_plan_file("no/such/plan.json"); });
+  EXPECT_TRUE(contains(msg, "no/such/plan.json: cannot open")) << msg;
+  const std::string array = dir.write("array.json", "[1, 2]");
+  EXPECT_TRUE(contains(input_error([&] { read_plan_file(array); }), "object"));
+}
+
+TEST(AtomicWrite, MissingFolderCreatesNothing) {
+  TempDir dir;
+  const std::string path = dir.file("no/such/folder/plan.json");
+  const std::string msg = input_error([&] { write_plan_file(sample_plan(), path); });
+  EXPECT_TRUE(contains(msg, path)) << msg;
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_TRUE(dir.listing().empty());
+}
+
+TEST(AtomicWrite, FailedRenameLeavesTargetAndNoTemporary) {
+  TempDir dir;
+  // The target is a non-empty folder: rename(2) cannot replace it.
+  fs::create_directories(dir.path() / "target" / "inside");
+  const std::string path = dir.file("target");
+  const std::string msg = input_error([&] { write_file_atomically(path, "text"); });
+  EXPECT_TRUE(contains(msg, path)) << msg;
+  EXPECT_TRUE(fs::is_directory(dir.path() / "target" / "inside"));
+  EXPECT_EQ(dir.listing(), std::vector<std::string>{"target"});
+}
+
+TEST(AtomicWrite, FailedWriteKeepsTheOldFile) {
+  TempDir dir;
+  const std::string path = dir.write("plan.json", "old contents\n");
+  // Cap the file size so that write(2) fails half-way (EFBIG), whoever runs the test.
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = saved;
+  small.rlim_cur = 64;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string msg;
+  try {
+    write_file_atomically(path, std::string(10000, 'x'));
+  } catch (const Error& e) {
+    msg = e.what();
+    EXPECT_EQ(e.code(), Code::InputError);
+  }
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_TRUE(contains(msg, path)) << msg;
+  EXPECT_EQ(slurp(path), "old contents\n");
+  EXPECT_EQ(dir.listing(), std::vector<std::string>{"plan.json"});
+}
+
+TEST(AtomicWrite, ReadOnlyFolderKeepsTheOldFile) {
+  TempDir dir;
+  const std::string path = dir.write("plan.json", "old contents\n");
+  fs::permissions(dir.path(), fs::perms::owner_read | fs::perms::owner_exec);
+  // Whether writing fails depends on who runs the test (root ignores the
+  // mode); either way the file is whole afterwards.
+  std::string msg;
+  bool wrote = false;
+  try {
+    write_file_atomically(path, "new contents\n");
+    wrote = true;
+  } catch (const Error& e) {
+    msg = e.what();
+  }
+  fs::permissions(dir.path(), fs::perms::owner_all);
+  if (wrote) {
+    EXPECT_EQ(slurp(path), "new contents\n");
+  } else {
+    EXPECT_TRUE(contains(msg, path)) << msg;
+    EXPECT_EQ(slurp(path), "old contents\n");
+  }
+  EXPECT_EQ(dir.listing(), std::vector<std::string>{"plan.json"});
+}
+
+TEST(AtomicWrite, RelativePathAndFileMode) {
+  TempDir dir;
+  const auto cwd = fs::current_path();
+  fs::current_path(dir.path());
+  write_file_atomically("here.txt", "abc");
+  fs::current_path(cwd);
+  EXPECT_EQ(slurp(dir.file("here.txt")), "abc");
+  // Created like any new file (mode 0666 minus the umask), not 0600.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  const auto perms = fs::status(dir.file("here.txt")).permissions();
+  EXPECT_EQ(static_cast<unsigned>(perms), 0666u & ~static_cast<unsigned>(mask));
+}

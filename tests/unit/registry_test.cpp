@@ -1,0 +1,141 @@
+// The plugin registry against real shared objects: good, wrong ABI, wrong
+// build, no descriptor, missing symbol, throwing constructor.
+#include "taut/runtime/registry.hpp"
+
+#include <gtest/gtest.h>
+
+#include "taut/plugin/configuration_generator.hpp"
+
+namespace {
+
+std::string mock(const std::string& name) {
+  return std::string(TAUT_MOCK_PLUGIN_DIR) + "/taut_" + name + ".so";
+}
+
+std::string reason_for(const taut::Registry& r, const std::string& file_part) {
+  for (const auto& b : r.broken())
+    if (b.file.find(file_part) != std::string::npos) return b.reason;
+  return "";
+}
+
+TEST(Registry, LoadsAGoodPluginAndCreatesInstances) {
+  taut::Registry r;
+  ASSERT_TRUE(r.load(mock("mock_good")));
+  const taut::PluginInfo* info = r.find("mock_line");
+  ASSERT_NE(info, nullptr);
+  EXPECT_EQ(info->kind, taut::PluginKind::Generator);
+  EXPECT_EQ(info->abi_version, taut::kPluginAbiVersion);
+  EXPECT_NE(info->file.find("taut_mock_good.so"), std::string::npos);
+  auto gen = r.create<taut::ConfigurationGenerator>("mock_line");
+  ASSERT_NE(gen, nullptr);
+  EXPECT_TRUE(gen->configure(taut::Params()).ok());
+}
+
+TEST(Registry, InstanceKeepsItsLibraryAliveAfterTheRegistryIsGone) {
+  std::shared_ptr<taut::ConfigurationGenerator> gen;
+  {
+    taut::Registry r;
+    ASSERT_TRUE(r.load(mock("mock_good")));
+    gen = r.create<taut::ConfigurationGenerator>("mock_line");
+  }
+  // Calling into the plugin's code after the registry died must work.
+  taut::Grid g(4, 3);
+  taut::Query q;
+  q.agents = {{0, 0.35}};
+  q.starts = {g.id(0, 0)};
+  q.goals = {g.id(3, 2)};
+  taut::DiscretePlan plan;
+  taut::Stats stats;
+  ASSERT_TRUE(gen->generate({g, q}, plan, taut::Deadline::never(), stats).ok());
+  EXPECT_EQ(plan.steps(), 5);
+  EXPECT_EQ(plan.configs.back()[0], g.id(3, 2));
+}
+
+TEST(Registry, RefusesAWrongAbiVersion) {
+  taut::Registry r;
+  EXPECT_FALSE(r.load(mock("mock_bad_abi")));
+  EXPECT_FALSE(r.has("mock_bad_abi"));
+  EXPECT_NE(reason_for(r, "mock_bad_abi").find("ABI 101"), std::string::npos) << reason_for(r, "bad_abi");
+}
+
+TEST(Registry, RefusesAForeignBuildFingerprint) {
+  taut::Registry r;
+  EXPECT_FALSE(r.load(mock("mock_bad_fingerprint")));
+  EXPECT_NE(reason_for(r, "mock_bad_fingerprint").find("some-other-compiler"), std::string::npos);
+}
+
+TEST(Registry, RefusesAModuleWithoutDescriptor) {
+  taut::Registry r;
+  EXPECT_FALSE(r.load(mock("mock_no_descriptor")));
+  EXPECT_NE(reason_for(r, "mock_no_descriptor").find("taut_plugin_descriptor"), std::string::npos);
+}
+
+TEST(Registry, RefusesAModuleWithAMissingSymbolAtLoadTime) {
+  taut::Registry r;
+  EXPECT_FALSE(r.load(mock("mock_missing_symbol")));
+  EXPECT_NE(reason_for(r, "mock_missing_symbol").find("function_defined_nowhere"), std::string::npos)
+      << reason_for(r, "mock_missing_symbol");
+}
+
+TEST(Registry, RefusesAMissingFile) {
+  taut::Registry r;
+  EXPECT_FALSE(r.load(mock("does_not_exist")));
+  EXPECT_NE(reason_for(r, "does_not_exist").find("cannot be loaded"), std::string::npos);
+}
+
+TEST(Registry, ThrowingConstructorBecomesAPluginError) {
+  taut::Registry r;
+  ASSERT_TRUE(r.load(mock("mock_throw_create")));
+  try {
+    r.create("mock_throw_create", taut::PluginKind::Generator);
+    FAIL() << "expected an error";
+  } catch (const taut::Error& e) {
+    EXPECT_EQ(e.code(), taut::Code::PluginError);
+    EXPECT_NE(std::string(e.what()).find("mock constructor failure"), std::string::npos);
+  }
+}
+
+TEST(Registry, UnknownTypeAndWrongKindAreClearErrors) {
+  taut::Registry r;
+  r.load(mock("mock_good"));
+  r.load(mock("mock_bad_abi"));
+  try {
+    r.create("pibt9", taut::PluginKind::Generator);
+    FAIL();
+  } catch (const taut::Error& e) {
+    EXPECT_EQ(e.code(), taut::Code::PluginError);
+    const std::string m = e.what();
+    EXPECT_NE(m.find("unknown plugin type 'pibt9'"), std::string::npos) << m;
+    EXPECT_NE(m.find("mock_line"), std::string::npos) << m;
+    EXPECT_NE(m.find("refused"), std::string::npos) << m;
+  }
+  EXPECT_THROW(r.create("mock_line", taut::PluginKind::Smoother), taut::Error);
+}
+
+TEST(Registry, ScanFindsModulesOnTheSearchPathAndBuiltIns) {
+  taut::Registry r;
+  EXPECT_TRUE(r.has("movingai"));  // built in
+  r.add_search_path(TAUT_MOCK_PLUGIN_DIR);
+  r.scan();
+  EXPECT_TRUE(r.has("mock_line"));
+  EXPECT_TRUE(r.has("mock_throwing"));
+  EXPECT_FALSE(r.has("mock_bad_abi"));
+  EXPECT_GE(r.broken().size(), 4u);
+  // Scanning again loads nothing twice.
+  const auto broken = r.broken().size();
+  r.scan();
+  EXPECT_EQ(r.broken().size(), broken);
+}
+
+TEST(Registry, SearchPathHonoursTheEnvironment) {
+  setenv("TAUT_PLUGIN_PATH", "/nonexistent/a:/nonexistent/b", 1);
+  taut::Registry r;
+  const auto path = r.search_path();
+  unsetenv("TAUT_PLUGIN_PATH");
+  ASSERT_GE(path.size(), 3u);
+  EXPECT_EQ(path[0], "/nonexistent/a");
+  EXPECT_EQ(path[1], "/nonexistent/b");
+  EXPECT_EQ(path.back(), taut::default_plugin_dir());
+}
+
+}  // namespace
