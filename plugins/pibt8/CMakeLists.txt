@@ -1,0 +1,10 @@
+taut_add_plugin(pibt8 SOURCES
+  distance_cache.cpp
+  distance_table.cpp
+  grid_moves.cpp
+  lacam.cpp
+  move_table.cpp
+  pibt.cpp
+  pibt8.cpp
+  priorities.cpp)
+target_compile_options(taut_plugin_pibt8 PRIVATE -Wall -Wextra)

@@ -1,0 +1,28 @@
+#include "grid_moves.hpp"
+
+namespace taut::pibt8 {
+
+GridMoves::GridMoves(const Grid& grid, int connectivity)
+    : width_(grid.width()),
+      height_(grid.height()),
+      connectivity_(connectivity),
+      mask_(grid.size(), 0),
+      blocked_(grid.size(), 0) {
+  const int moves = connectivity == 4 ? 5 : kMoveCount;
+  for (int m = 0; m < kMoveCount; ++m) delta_[m] = kMoves[m].dy * width_ + kMoves[m].dx;
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      if (grid.blocked(x, y)) continue;
+      std::uint16_t bits = 1;  // stay
+      for (int m = 1; m < moves; ++m)
+        if (move_allowed(grid, x, y, kMoves[m].dx, kMoves[m].dy)) bits |= std::uint16_t(1u << m);
+      mask_[grid.id(x, y)] = bits;
+      std::uint16_t around = 0;
+      for (int m = 1; m < kMoveCount; ++m)
+        if (grid.blocked(x + kMoves[m].dx, y + kMoves[m].dy)) around |= std::uint16_t(1u << m);
+      blocked_[grid.id(x, y)] = around;
+    }
+  }
+}
+
+}  // namespace taut::pibt8

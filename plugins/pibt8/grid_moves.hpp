@@ -1,0 +1,55 @@
+#pragma once
+// The legal grid moves of every cell, as bit masks over taut::kMoves: bit m
+// of mask(c) is set iff move m is legal from cell c (8-connected without
+// corner cutting, or 4-connected). Bit 0 (stay) is always set on free cells.
+// The hot loops of the distance tables and of PIBT read these masks instead
+// of testing the grid, so they need no bounds checks.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "taut/core/grid.hpp"
+#include "taut/core/moves.hpp"
+
+namespace taut::pibt8 {
+
+inline constexpr int kStay = 0;
+inline constexpr int kMoveCount = 9;
+
+inline bool is_diagonal(int m) { return m >= 5; }
+
+// Index into kMoves of the move (dx, dy), each in -1..1.
+inline int move_index(int dx, int dy) {
+  static constexpr std::array<std::int8_t, 9> table{7, 4, 8, 3, 0, 1, 6, 2, 5};
+  return table[(dy + 1) * 3 + (dx + 1)];
+}
+
+class GridMoves {
+ public:
+  GridMoves() = default;
+  GridMoves(const Grid& grid, int connectivity);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  std::size_t size() const { return mask_.size(); }
+  int connectivity() const { return connectivity_; }
+
+  int x_of(CellId c) const { return c % width_; }
+  int y_of(CellId c) const { return c / width_; }
+  std::uint16_t mask(CellId c) const { return mask_[c]; }
+  // Bit m set iff the cell one move m away is blocked or off the map.
+  std::uint16_t blocked_around(CellId c) const { return blocked_[c]; }
+  // The cell that move m leads to from c (only meaningful if legal).
+  CellId target(CellId c, int m) const { return c + delta_[m]; }
+  int delta(int m) const { return delta_[m]; }
+
+ private:
+  int width_ = 0;
+  int height_ = 0;
+  int connectivity_ = 8;
+  std::array<int, kMoveCount> delta_{};
+  std::vector<std::uint16_t> mask_;
+  std::vector<std::uint16_t> blocked_;
+};
+
+}  // namespace taut::pibt8

@@ -1,0 +1,172 @@
+#include "lacam.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "splitmix.hpp"
+
+namespace taut::pibt8 {
+
+namespace {
+std::uint64_t hash_of(const Configuration& c) {
+  std::uint64_t h = 0x84222325CBF29CE4ull;
+  for (CellId v : c) h = (h ^ std::uint64_t(std::uint32_t(v))) * 0x100000001B3ull;
+  return h ^ (h >> 29);
+}
+}  // namespace
+
+Lacam::Lacam(Pibt& pibt, const GridMoves& moves, const Priorities& priorities,
+             std::vector<CellId> goals, std::uint64_t seed)
+    : pibt_(pibt),
+      moves_(moves),
+      priorities_(priorities),
+      goals_(std::move(goals)),
+      rng_(seed ^ 0xD1B54A32D192ED03ull),
+      buckets_(1u << 12, nullptr) {}
+
+Lacam::HighNode* Lacam::find(const Configuration& c, std::uint64_t h) const {
+  for (HighNode* n = buckets_[h & (buckets_.size() - 1)]; n; n = n->same_hash)
+    if (n->config == c) return n;
+  return nullptr;
+}
+
+Lacam::HighNode* Lacam::add(Configuration c, PriorityValues p, const HighNode* parent) {
+  if (nodes_.size() >= buckets_.size()) {  // keep the load factor below one
+    std::vector<HighNode*> bigger(buckets_.size() * 2, nullptr);
+    for (HighNode& n : nodes_) {
+      HighNode*& b = bigger[hash_of(n.config) & (bigger.size() - 1)];
+      n.same_hash = b;
+      b = &n;
+    }
+    buckets_.swap(bigger);
+  }
+  HighNode& n = nodes_.emplace_back();
+  n.config = std::move(c);
+  n.priorities = std::move(p);
+  n.parent = parent;
+  n.depth = parent ? parent->depth + 1 : 0;
+  for (std::size_t i = 0; i < goals_.size(); ++i) n.at_goal += n.config[i] == goals_[i];
+  enqueue(n, new_low(nullptr, {-1, kNoCell}));  // the unconstrained root
+  HighNode*& b = buckets_[hash_of(n.config) & (buckets_.size() - 1)];
+  n.same_hash = b;
+  b = &n;
+  return &n;
+}
+
+Lacam::LowNode* Lacam::new_low(const LowNode* parent, Constraint c) {
+  LowNode& l = lows_.emplace_back();
+  l.parent = parent;
+  l.constraint = c;
+  l.depth = parent ? parent->depth + 1 : 0;
+  return &l;
+}
+
+void Lacam::enqueue(HighNode& node, LowNode* low) {
+  if (node.tail)
+    node.tail->next = low;
+  else
+    node.head = low;
+  node.tail = low;
+}
+
+// The children of a low-level node constrain the next agent in priority
+// order to each of its cells, in random order.
+void Lacam::expand(HighNode& node, const LowNode& low, const std::vector<std::int32_t>& order) {
+  const std::size_t depth = std::size_t(low.depth);
+  if (depth >= order.size()) return;
+  const std::int32_t i = order[depth];
+  const CellId u = node.config[i];
+  CellId cells[9];
+  int count = 0;
+  for (std::uint32_t mask = moves_.mask(u); mask != 0; mask &= mask - 1)
+    cells[count++] = moves_.target(u, __builtin_ctz(mask));
+  for (int k = count - 1; k > 0; --k) std::swap(cells[k], cells[splitmix64(rng_) % (k + 1)]);
+  for (int k = 0; k < count; ++k) enqueue(node, new_low(&low, {i, cells[k]}));
+}
+
+std::size_t Lacam::bytes() const {
+  const std::size_t per_node =
+      sizeof(HighNode) + goals_.size() * (sizeof(CellId) + sizeof(float)) + 2 * sizeof(void*);
+  return nodes_.size() * per_node + lows_.size() * sizeof(LowNode) +
+         buckets_.size() * sizeof(HighNode*);
+}
+
+void Lacam::trace(const HighNode* node, std::vector<Configuration>& out) {
+  out.clear();
+  for (; node; node = node->parent) out.push_back(node->config);
+  std::reverse(out.begin(), out.end());
+}
+
+Status Lacam::search(const Configuration& starts, const LacamLimits& limits,
+                     const Deadline& deadline, LacamResult& result) {
+  result = {};
+  nodes_.clear();
+  lows_.clear();
+  std::fill(buckets_.begin(), buckets_.end(), nullptr);
+  std::vector<HighNode*> open{add(starts, priorities_.initial(), nullptr)};
+  const HighNode* best = open.back();
+  const HighNode* ordered = nullptr;  // the node `order` belongs to
+  std::vector<std::int32_t> order;
+  Configuration next;
+  Status status = Status::success();
+  result.nodes = 1;
+
+  while (!open.empty()) {
+    if (deadline.expired()) {
+      status = Status::error(
+          deadline.cancelled() ? Code::Cancelled : Code::Timeout,
+          "deadline passed after " + std::to_string(result.nodes) + " configurations");
+      break;
+    }
+    if (limits.max_bytes > 0 && bytes() + open.size() * sizeof(HighNode*) > limits.max_bytes) {
+      result.out_of_budget = true;
+      break;
+    }
+    HighNode& top = *open.back();
+    if (top.at_goal == goals_.size()) {
+      result.solved = true;
+      best = &top;
+      break;
+    }
+    if (top.depth >= limits.max_depth && limits.max_depth > 0) break;
+    if (!top.head) {
+      open.pop_back();
+      ++result.backtracks;
+      continue;
+    }
+    const LowNode& low = *top.head;
+    top.head = low.next;
+    if (!top.head) top.tail = nullptr;
+    if (ordered != &top) {
+      Priorities::order(top.priorities, order);
+      ordered = &top;
+    }
+    expand(top, low, order);
+    constraints_.resize(std::size_t(low.depth));
+    for (const LowNode* l = &low; l->parent; l = l->parent)
+      constraints_[l->depth - 1] = l->constraint;
+    ++result.pibt_calls;
+    if (!pibt_.next(top.config, order, constraints_, next)) continue;
+    const std::uint64_t h = hash_of(next);
+    if (HighNode* known = find(next, h)) {  // seen: search on from there
+      if (known != &top) open.push_back(known);
+      ++result.revisits;
+      continue;
+    }
+    if (limits.max_nodes > 0 && result.nodes >= limits.max_nodes) {
+      result.out_of_budget = true;
+      break;
+    }
+    PriorityValues p = top.priorities;
+    priorities_.advance(p, next);
+    HighNode* child = add(next, std::move(p), &top);
+    ++result.nodes;
+    if (child->at_goal >= best->at_goal) best = child;
+    open.push_back(child);
+  }
+  trace(best, result.path);
+  result.bytes = bytes();
+  return status;
+}
+
+}  // namespace taut::pibt8

@@ -1,0 +1,119 @@
+#pragma once
+// PIBT as a configuration generator:
+//   K. Okumura, M. Machida, X. Défago, Y. Tamura. "Priority Inheritance with
+//   Backtracking for Iterative Multi-agent Path Finding." Artificial
+//   Intelligence 310, 2022.
+// extended to the 8-connected grid as in Chakravarty et al., "A Scalable
+// Post-Processing Pipeline for Large-Scale Free-Space Multi-Agent Path
+// Planning with PiBT", Section 3.1, with a disk-safe move rule, and with
+// LaCAM's constraints (lacam.hpp).
+//
+// Disk-safe rule: when agent i tentatively takes the move u -> v, the move is
+// refused if its swept disk collides (MoveTable) with a move already fixed
+// this step, or with any neighbour not yet planned standing still, except
+// the unplanned agent at v, which i is about to push and whose own move is
+// then checked against i's. In a failed PIBT subtree every agent ends up
+// staying, and two stays never collide, so the unconditional stay of a
+// failed agent is safe and every configuration is collision-free for disks
+// of the table's radius.
+//
+// Candidates (the legal moves and the stay) are ordered by their distance to
+// the goal, ties broken by a seeded random order.
+//
+// Two extensions for large disks. A disk that follows its pushed neighbour
+// into the cell that neighbour leaves sideways passes within 0.707 of it, so
+// for r > 0.354 a push chain cannot turn and PIBT would bulldoze the pushed
+// agent straight on, away from its goal. Waiting: if the agent that pushed i
+// was not pushed itself and i's best move is unsafe only because that agent
+// follows, the pusher stays instead (keeping i's cell empty) and i turns.
+// Clearing: an agent nobody pushed that ends up staying although a better
+// cell is held by an agent that could still move keeps that cell empty and
+// lets the holder plan again, so it can step aside now and be followed next
+// step. Both only turn moves into stays of agents that standing still was
+// already safe for, so the rule's argument still holds.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "distance_table.hpp"
+#include "grid_moves.hpp"
+#include "move_table.hpp"
+#include "taut/core/plan.hpp"
+
+namespace taut::pibt8 {
+
+// LaCAM's low-level constraint: `agent` must be at `cell` next.
+struct Constraint {
+  std::int32_t agent;
+  CellId cell;
+};
+
+struct PibtOptions {
+  bool disk_rule = true;  // false: vertex and swap checks only (tests show why not)
+  bool waiting = true;
+  bool clearing = true;
+};
+
+class Pibt {
+ public:
+  // `tables[i]` is agent i's goal table; tables, moves and collisions must
+  // outlive the object.
+  Pibt(const GridMoves& moves, const MoveTable& collisions, std::vector<CellId> goals,
+       std::vector<const DistanceTable*> tables, std::uint64_t seed, PibtOptions options = {});
+
+  // The configuration one step after `from`, planning agents in `order`
+  // (highest priority first) after fixing the constrained agents' cells.
+  // False iff the constraints cannot be met; never without constraints.
+  bool next(const Configuration& from, std::span<const std::int32_t> order,
+            std::span<const Constraint> constraints, Configuration& to);
+
+  std::size_t size() const { return goal_.size(); }
+  // Agent i's candidates are ranked by `table` from now on.
+  void set_table(int i, const DistanceTable* table);
+
+ private:
+  struct Neighbour {
+    std::int32_t agent;
+    std::int32_t offset;  // MoveTable::offset_index of its cell relative to ours
+  };
+  static constexpr int kMaxNeighbours = 24;
+
+  // PIBT's funcPIBT: true iff i got a cell. `waiter` is the agent that
+  // pushed i if that agent may stay instead (see wait()), else -1.
+  bool plan(int i, int waiter);
+  void wait(int w);
+  void gather_neighbours(int i);  // agents within Chebyshev distance 2 of i
+  // Is i's move safe against the fixed moves and the unplanned neighbours
+  // standing still, except `pushed` (ignored) and `staying` (taken to stay)?
+  bool disk_safe(int i, int move, int pushed, int staying) const;
+  bool constrain(int i, CellId v);  // fixes i's next cell, false if unsafe
+  void clear_way(int i, const std::uint64_t* keys, int before);
+  void reset(std::size_t n);  // undoes one call's marks
+  std::uint32_t distance(int i, CellId c) const {
+    const Dist& d = dist_[i];
+    return d.narrow ? d.narrow[c] : d.wide[c];
+  }
+
+  struct Dist {
+    const std::uint16_t* narrow;
+    const std::uint32_t* wide;
+  };
+
+  const GridMoves& moves_;
+  const MoveTable& collisions_;
+  PibtOptions options_;
+  int width_;
+  const CellId* cur_ = nullptr;  // the configuration being left
+  std::vector<CellId> next_, goal_;
+  std::vector<std::uint8_t> next_move_;
+  std::vector<std::uint8_t> failed_;  // stays because every candidate failed
+  std::vector<Dist> dist_;
+  std::vector<std::int32_t> occupied_now_, occupied_next_;  // by cell: agent or -1
+  std::vector<Neighbour> neighbours_;                       // kMaxNeighbours per agent
+  std::vector<std::uint8_t> neighbour_count_;
+  std::vector<CellId> ghosts_;  // cells kept empty by clearing in this call
+  int ghost_count_ = 0;
+  std::uint64_t rng_;
+};
+
+}  // namespace taut::pibt8

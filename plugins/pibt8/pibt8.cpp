@@ -1,0 +1,177 @@
+#include "pibt8.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "lacam.hpp"
+#include "move_table.hpp"
+#include "priorities.hpp"
+#include "taut/plugin/descriptor.hpp"
+
+namespace taut::pibt8 {
+
+namespace {
+std::string cell_text(const Grid& g, CellId c) {
+  std::string s = "(";
+  s += std::to_string(g.x_of(c));
+  s += ", ";
+  s += std::to_string(g.y_of(c));
+  s += ")";
+  return s;
+}
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+Status deadline_status(const Deadline& d, const std::string& what) {
+  return Status::error(d.cancelled() ? Code::Cancelled : Code::Timeout, "deadline passed " + what);
+}
+}  // namespace
+
+Status Pibt8Generator::configure(const Params& params) {
+  const std::int64_t conn = params.get_int("connectivity", options_.connectivity);
+  if (conn != 4 && conn != 8)
+    params.fail("connectivity", "must be 4 or 8, not " + std::to_string(conn));
+  const std::string search =
+      params.get_string("search", options_.search == Search::Lacam ? "lacam" : "none");
+  if (search != "lacam" && search != "none")
+    params.fail("search", "must be \"lacam\" or \"none\", not \"" + search + "\"");
+  const std::int64_t cap = params.get_int("max_steps", options_.max_steps);
+  if (cap < 0)
+    params.fail("max_steps",
+                "must be >= 0 (0 picks a cap from the map), not " + std::to_string(cap));
+  const std::int64_t nodes = params.get_int("max_nodes", options_.max_nodes);
+  if (nodes < 0)
+    params.fail("max_nodes",
+                "must be >= 0 (0 picks a cap from search_mb), not " + std::to_string(nodes));
+  const double search_mb = params.get_double("search_mb", options_.search_mb);
+  if (!(search_mb > 0.0)) params.fail("search_mb", "must be > 0");
+  const double cache_mb = params.get_double("table_cache_mb", options_.table_cache_mb);
+  if (!(cache_mb >= 0.0)) params.fail("table_cache_mb", "must be >= 0");
+  options_.connectivity = int(conn);
+  options_.search = search == "lacam" ? Search::Lacam : Search::None;
+  options_.max_steps = cap;
+  options_.max_nodes = nodes;
+  options_.search_mb = search_mb;
+  options_.seed = params.get_int("seed", options_.seed);
+  options_.table_cache_mb = cache_mb;
+  options_.clearing = params.get_bool("clearing", options_.clearing);
+  options_.waiting = params.get_bool("waiting", options_.waiting);
+  return Status::success();
+}
+
+std::int64_t Pibt8Generator::step_cap(const Grid& grid, double longest_distance) const {
+  if (options_.max_steps > 0) return options_.max_steps;
+  return 8 * (std::int64_t(grid.width()) + grid.height()) +
+         4 * std::int64_t(std::ceil(longest_distance));
+}
+
+Status Pibt8Generator::fetch_tables(const Problem& problem, const Deadline& deadline,
+                                    std::vector<const DistanceTable*>& tables, double& longest,
+                                    Stats& stats) {
+  const Grid& grid = problem.grid;
+  const Query& query = problem.query;
+  const auto t0 = std::chrono::steady_clock::now();
+  cache_.attach(grid, options_.connectivity);
+  cache_.begin_query();
+  tables.assign(query.size(), nullptr);
+  longest = 0.0;
+  int built = 0;
+  for (std::size_t i = 0; i < query.size(); ++i) {
+    if (deadline.expired()) return deadline_status(deadline, "while building distance tables");
+    bool fresh = false;
+    tables[i] = &cache_.get(query.goals[i], fresh);
+    built += fresh;
+    if (!tables[i]->reachable(query.starts[i]))
+      return Status::error(Code::NoSolution,
+                           "agent " + std::to_string(query.agents[i].id) + ": goal " +
+                               cell_text(grid, query.goals[i]) + " is unreachable from start " +
+                               cell_text(grid, query.starts[i]) + " with " +
+                               std::to_string(options_.connectivity) + "-connected moves");
+    longest = std::max(longest, tables[i]->cells(query.starts[i]));
+  }
+  cache_.evict(std::size_t(options_.table_cache_mb * 1048576.0));
+  stats["distance_tables"] = built;
+  stats["distance_tables_reused"] = double(query.size()) - built;
+  stats["distance_table_ms"] = ms_since(t0);
+  return Status::success();
+}
+
+Status Pibt8Generator::generate(const Problem& problem, DiscretePlan& out, const Deadline& deadline,
+                                Stats& stats) {
+  const Grid& grid = problem.grid;
+  const Query& query = problem.query;
+  out.configs.clear();
+  out.reached_goals = false;
+  try {
+    check_query(grid, query);
+  } catch (const Error& e) {
+    return Status::error(e.code(), e.what());
+  }
+  out.configs.push_back(query.starts);
+  std::vector<const DistanceTable*> tables;
+  double longest = 0.0;  // cells
+  if (Status st = fetch_tables(problem, deadline, tables, longest, stats); !st.ok()) return st;
+
+  // Every pair is checked at twice the largest radius: safe for all pairs.
+  const MoveTable collisions(2.0 * query.max_radius());
+  const std::uint64_t seed =
+      query.seed * 0x9E3779B97F4A7C15ull ^ (std::uint64_t(options_.seed) + 0x632BE59BD9B4E019ull);
+  PibtOptions rules;
+  rules.disk_rule = options_.disk_rule;
+  rules.waiting = options_.waiting;
+  rules.clearing = options_.clearing;
+  Pibt pibt(cache_.moves(), collisions, query.goals, tables, seed, rules);
+  const Priorities priorities(query.starts, tables, query.goals);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  Status status = Status::success();
+  if (query.horizon == 0 && options_.search == Search::Lacam) {
+    Lacam lacam(pibt, cache_.moves(), priorities, query.goals, seed);
+    LacamResult result;
+    const LacamLimits limits{options_.max_steps, options_.max_nodes,
+                             std::size_t(options_.search_mb * 1048576.0)};
+    status = lacam.search(query.starts, limits, deadline, result);
+    if (result.out_of_budget)
+      log().info("pibt8: LaCAM stopped at its budget ({} configurations, {:.0f} MB)", result.nodes,
+                 double(result.bytes) / 1048576.0);
+    out.configs = std::move(result.path);
+    stats["lacam_nodes"] = double(result.nodes);
+    stats["lacam_backtracks"] = double(result.backtracks);
+    stats["lacam_revisits"] = double(result.revisits);
+    stats["lacam_mb"] = double(result.bytes) / 1048576.0;
+    stats["pibt_calls"] = double(result.pibt_calls);
+  } else {
+    // Plain PIBT, one configuration per step: exactly `horizon` steps in a
+    // window, else until every agent is at its goal or the step cap.
+    const std::int64_t limit = query.horizon > 0 ? query.horizon : step_cap(grid, longest);
+    PriorityValues values = priorities.initial();
+    std::vector<std::int32_t> order;
+    Configuration next;
+    for (std::int64_t step = 0; step < limit; ++step) {
+      if (query.horizon == 0 && out.configs.back() == query.goals) break;
+      if (deadline.expired()) {
+        status = deadline_status(deadline, "after " + std::to_string(step) + " steps");
+        break;
+      }
+      Priorities::order(values, order);
+      if (!pibt.next(out.configs.back(), order, {}, next))
+        return Status::error(Code::InternalError, "pibt8: an unconstrained step failed");
+      priorities.advance(values, next);
+      out.configs.push_back(next);
+    }
+    stats["pibt_calls"] = double(out.steps());
+  }
+  out.reached_goals = out.configs.back() == query.goals;
+  stats["pibt_steps"] = double(out.steps());
+  stats["pibt_ms"] = ms_since(t0);
+  if (status.ok() && !out.reached_goals && query.horizon == 0)
+    log().info("pibt8: stopped after {} steps with agents away from their goals", out.steps());
+  return status;
+}
+
+}  // namespace taut::pibt8
+
+TAUT_REGISTER_PLUGIN(taut::pibt8::Pibt8Generator, "pibt8",
+                     "PIBT on the 8- or 4-connected grid with disk-safe moves, searched by LaCAM")

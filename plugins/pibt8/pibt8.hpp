@@ -1,0 +1,59 @@
+#pragma once
+// The "pibt8" configuration generator: PIBT on the 8-connected grid (or the
+// 4-connected one) with disk-safe moves, driven step by step or by LaCAM.
+// See README.md, pibt.hpp and lacam.hpp.
+#include <cstdint>
+#include <vector>
+
+#include "distance_cache.hpp"
+#include "pibt.hpp"
+#include "taut/plugin/configuration_generator.hpp"
+
+namespace taut::pibt8 {
+
+enum class Search { Lacam, None };
+
+struct Pibt8Options {
+  int connectivity = 8;
+  Search search = Search::Lacam;
+  // Plan length cap. 0: none for LaCAM (search_mb and the deadline bound
+  // it); 8 * (width + height) + 4 * the longest start-to-goal distance
+  // (cells) for plain PIBT.
+  std::int64_t max_steps = 0;
+  std::int64_t max_nodes = 0;  // LaCAM configurations; 0: no cap but search_mb
+  double search_mb = 1024.0;   // LaCAM's memory budget
+  std::int64_t seed = 0;
+  double table_cache_mb = 1024.0;
+  bool clearing = true;
+  bool waiting = true;
+  // Only for tests: false drops the disk-safe rule (vertex and swap checks
+  // only), which is not collision-free for disks. Not a parameter.
+  bool disk_rule = true;
+};
+
+class Pibt8Generator : public ConfigurationGenerator {
+ public:
+  Pibt8Generator() = default;
+  explicit Pibt8Generator(const Pibt8Options& options) : options_(options) {}
+
+  Status configure(const Params& params) override;
+  Status generate(const Problem& problem, DiscretePlan& out, const Deadline& deadline,
+                  Stats& stats) override;
+
+  const Pibt8Options& options() const { return options_; }
+  // Plain PIBT's step cap for a query on `grid` whose longest start-to-goal
+  // distance is `longest_distance` cells (when query.horizon is 0).
+  std::int64_t step_cap(const Grid& grid, double longest_distance) const;
+  const DistanceCache& cache() const { return cache_; }
+
+ private:
+  // Agent i's table in tables[i]; `longest` is the largest start-to-goal
+  // distance in cells. NoSolution names an agent whose goal is unreachable.
+  Status fetch_tables(const Problem& problem, const Deadline& deadline,
+                      std::vector<const DistanceTable*>& tables, double& longest, Stats& stats);
+
+  Pibt8Options options_;
+  DistanceCache cache_;
+};
+
+}  // namespace taut::pibt8

@@ -1,0 +1,248 @@
+// Distance tables against a reference octile Dijkstra in double precision,
+// reachability, the uint32 fallback, and the cache across calls.
+#include "distance_table.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+
+#include "distance_cache.hpp"
+#include "pibt8.hpp"
+#include "pibt8_test_util.hpp"
+#include "taut/io/instance.hpp"
+
+namespace {
+
+using namespace pibt8_test;
+using taut::pibt8::DistanceTable;
+using taut::pibt8::DistanceTableBuilder;
+using taut::pibt8::GridMoves;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Textbook Dijkstra with a binary heap, real costs (1 and sqrt 2), moves
+// tested directly on the grid.
+std::vector<double> reference_distances(const taut::Grid& g, taut::CellId goal, int connectivity) {
+  std::vector<double> d(g.size(), kInf);
+  using Item = std::pair<double, taut::CellId>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  d[goal] = 0.0;
+  open.push({0.0, goal});
+  while (!open.empty()) {
+    const auto [dc, c] = open.top();
+    open.pop();
+    if (dc > d[c]) continue;
+    for (int m = 1; m < (connectivity == 8 ? 9 : 5); ++m) {
+      const auto [dx, dy] = taut::kMoves[m];
+      if (!taut::move_allowed(g, g.x_of(c), g.y_of(c), dx, dy)) continue;
+      const taut::CellId n = g.id(g.x_of(c) + dx, g.y_of(c) + dy);
+      const double nd = dc + (dx != 0 && dy != 0 ? std::sqrt(2.0) : 1.0);
+      if (nd < d[n]) {
+        d[n] = nd;
+        open.push({nd, n});
+      }
+    }
+  }
+  return d;
+}
+
+// Integer costs 29/41 underestimate sqrt(2) by 0.03 %: a table value/29 is
+// at most the true distance and at least the true distance minus that error
+// on each diagonal step (at most d / sqrt 2 of them).
+void expect_matches_reference(const taut::Grid& g, const DistanceTable& t, taut::CellId goal,
+                              int connectivity) {
+  const std::vector<double> ref = reference_distances(g, goal, connectivity);
+  const double per_diagonal = std::sqrt(2.0) - 41.0 / 29.0;
+  long reachable = 0;
+  for (taut::CellId c = 0; c < taut::CellId(g.size()); ++c) {
+    if (ref[c] == kInf) {
+      ASSERT_FALSE(t.reachable(c)) << "cell " << c;
+      ASSERT_EQ(t.at(c), DistanceTable::kUnreachable);
+      continue;
+    }
+    ++reachable;
+    ASSERT_TRUE(t.reachable(c)) << "cell " << c;
+    const double got = t.cells(c);
+    ASSERT_LE(got, ref[c] + 1e-9) << "cell (" << g.x_of(c) << ", " << g.y_of(c) << ")";
+    ASSERT_GE(got, ref[c] - per_diagonal * ref[c] / std::sqrt(2.0) - 1e-9)
+        << "cell (" << g.x_of(c) << ", " << g.y_of(c) << ")";
+    if (connectivity == 4) ASSERT_EQ(got, ref[c]);
+  }
+  EXPECT_GT(reachable, 1000);
+}
+
+TEST(Pibt8DistanceTable, EqualsReferenceOctileDijkstraOnANonSquareMap) {
+  const taut::Grid g = taut::read_movingai_map(map_path("warehouse-20-40-10-2-1.map"));
+  ASSERT_NE(g.width(), g.height());
+  const taut::Query q = taut::random_query(g, 4, 0.35, 19, 8);
+  for (int connectivity : {8, 4}) {
+    const GridMoves moves(g, connectivity);
+    DistanceTableBuilder builder;
+    for (taut::CellId goal : q.goals) {
+      const DistanceTable t = builder.build(moves, goal);
+      EXPECT_EQ(t.goal(), goal);
+      EXPECT_FALSE(t.wide());
+      EXPECT_EQ(t.bytes(), 2 * g.size());
+      EXPECT_EQ(t.at(goal), 0u);
+      expect_matches_reference(g, t, goal, connectivity);
+    }
+  }
+}
+
+// The same integer costs over all eight moves with a binary heap: the table
+// must agree exactly, which checks the canonical pruning of successors.
+std::vector<std::uint32_t> integer_distances(const taut::Grid& g, taut::CellId goal) {
+  std::vector<std::uint32_t> d(g.size(), DistanceTable::kUnreachable);
+  using Item = std::pair<std::uint32_t, taut::CellId>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  d[goal] = 0;
+  open.push({0, goal});
+  while (!open.empty()) {
+    const auto [dc, c] = open.top();
+    open.pop();
+    if (dc > d[c]) continue;
+    for (int m = 1; m < 9; ++m) {
+      const auto [dx, dy] = taut::kMoves[m];
+      if (!taut::move_allowed(g, g.x_of(c), g.y_of(c), dx, dy)) continue;
+      const taut::CellId n = g.id(g.x_of(c) + dx, g.y_of(c) + dy);
+      const std::uint32_t nd = dc + (dx != 0 && dy != 0 ? 41u : 29u);
+      if (nd < d[n]) {
+        d[n] = nd;
+        open.push({nd, n});
+      }
+    }
+  }
+  return d;
+}
+
+TEST(Pibt8DistanceTable, CanonicalSearchIsExactOnObstacleRichMaps) {
+  for (const char* name : {"random-32-32-20.map", "warehouse-20-40-10-2-1.map"}) {
+    const taut::Grid g = taut::read_movingai_map(map_path(name));
+    const GridMoves moves(g, 8);
+    DistanceTableBuilder builder;
+    // Every 7th free cell as a goal: obstacles on every side of some goal.
+    long goals = 0;
+    for (taut::CellId goal = 0; goal < taut::CellId(g.size()); goal += 7) {
+      if (!g.free(goal)) continue;
+      if (++goals > 60) break;
+      const DistanceTable t = builder.build(moves, goal);
+      const std::vector<std::uint32_t> ref = integer_distances(g, goal);
+      for (taut::CellId c = 0; c < taut::CellId(g.size()); ++c)
+        ASSERT_EQ(t.at(c), ref[c])
+            << name << " goal " << goal << " cell (" << g.x_of(c) << ", " << g.y_of(c) << ")";
+    }
+    EXPECT_GT(goals, 50);
+  }
+}
+
+TEST(Pibt8DistanceTable, UnreachableCellsAreMarked) {
+  // (0, 0) is reachable from (1, 1) only by cutting a corner; the block on
+  // the right is walled off; '@' cells are obstacles.
+  const taut::Grid g = grid_from_rows({".@......@..", "@.......@..", "........@@@", "..........."});
+  const taut::CellId goal = g.id(3, 3);
+  for (int connectivity : {8, 4}) {
+    const DistanceTable t = DistanceTableBuilder().build(GridMoves(g, connectivity), goal);
+    EXPECT_FALSE(t.reachable(g.id(0, 0)));
+    EXPECT_FALSE(t.reachable(g.id(9, 0)));
+    EXPECT_FALSE(t.reachable(g.id(10, 1)));
+    EXPECT_FALSE(t.reachable(g.id(1, 0)));  // an obstacle
+    EXPECT_TRUE(t.reachable(g.id(1, 1)));
+    EXPECT_TRUE(t.reachable(g.id(10, 3)));
+    // (3, 3) -> (1, 1): two diagonals, or four orthogonal steps.
+    EXPECT_EQ(t.at(g.id(1, 1)), connectivity == 8 ? 82u : 116u);
+  }
+}
+
+// A serpentine corridor long enough that distances exceed 16 bits.
+taut::Grid serpentine(int width, int height) {
+  taut::Grid g(width, height);
+  for (int y = 1; y < height; y += 2) {
+    for (int x = 0; x < width; ++x) g.set_blocked(x, y, true);
+    g.set_blocked(((y / 2) % 2 == 0) ? width - 1 : 0, y, false);
+  }
+  return g;
+}
+
+TEST(Pibt8DistanceTable, FallsBackToUint32WhenDistancesExceed16Bits) {
+  const taut::Grid g = serpentine(61, 101);
+  const GridMoves moves(g, 8);
+  const DistanceTable t = DistanceTableBuilder().build(moves, g.id(0, 0));
+  ASSERT_TRUE(t.wide());
+  EXPECT_EQ(t.bytes(), 4 * g.size());
+  EXPECT_GT(t.at(g.id(0, 100)), 0xFFFFu);
+  expect_matches_reference(g, t, g.id(0, 0), 8);
+
+  // PIBT reads wide tables too: two agents along the whole corridor.
+  // The one ahead goes to the dead end, so neither has to pass the other.
+  const taut::Query q = query_of(g, {{{0, 100}, {2, 0}}, {{60, 98}, {0, 0}}}, 0.35);
+  taut::pibt8::Pibt8Generator gen;
+  taut::DiscretePlan plan;
+  taut::Stats stats;
+  ASSERT_TRUE(gen.generate({g, q}, plan, taut::Deadline::never(), stats).ok());
+  expect_valid_plan(g, q, plan, 8);
+}
+
+TEST(Pibt8DistanceCache, TablesAreReusedAcrossCallsAndRebuiltForANewGrid) {
+  const taut::Grid g = taut::read_movingai_map(map_path("random-32-32-20.map"));
+  const taut::Query first = taut::random_query(g, 30, 0.35, 1, 8);
+  taut::pibt8::Pibt8Generator gen;
+  taut::DiscretePlan plan;
+  taut::Stats stats;
+  ASSERT_TRUE(gen.generate({g, first}, plan, taut::Deadline::never(), stats).ok());
+  EXPECT_EQ(stats.at("distance_tables"), 30);
+  EXPECT_EQ(gen.cache().tables(), 30u);
+
+  // Windowed planning: the agents start where they ended, ten get new goals.
+  taut::Query next = first;
+  next.starts = plan.configs.back();
+  const taut::Query other = taut::random_query(g, 30, 0.35, 2, 8);
+  std::size_t fresh = 0;
+  for (std::size_t i = 0; i < 10; ++i) {
+    const bool used =
+        std::find(next.goals.begin(), next.goals.end(), other.goals[i]) != next.goals.end();
+    if (used) continue;
+    next.goals[i] = other.goals[i];
+    ++fresh;
+  }
+  ASSERT_GT(fresh, 0u);
+  ASSERT_TRUE(gen.generate({g, next}, plan, taut::Deadline::never(), stats).ok());
+  EXPECT_EQ(stats.at("distance_tables"), double(fresh));
+  EXPECT_EQ(stats.at("distance_tables_reused"), double(30 - fresh));
+  expect_valid_plan(g, next, plan, 8);
+
+  // The same size with one more obstacle is another grid: every table anew.
+  taut::Grid changed = g;
+  for (taut::CellId c = 0; c < taut::CellId(g.size()); ++c) {
+    const bool used = std::find(next.starts.begin(), next.starts.end(), c) != next.starts.end() ||
+                      std::find(next.goals.begin(), next.goals.end(), c) != next.goals.end();
+    if (g.free(c) && !used) {
+      changed.set_blocked(g.x_of(c), g.y_of(c), true);
+      break;
+    }
+  }
+  ASSERT_TRUE(gen.generate({changed, next}, plan, taut::Deadline::never(), stats).ok());
+  EXPECT_EQ(stats.at("distance_tables"), 30);
+  expect_valid_plan(changed, next, plan, 8);
+}
+
+TEST(Pibt8DistanceCache, EvictsOnlyTablesNotInUse) {
+  const taut::Grid g = taut::read_movingai_map(map_path("random-32-32-20.map"));
+  taut::pibt8::Pibt8Options opt;
+  opt.table_cache_mb = 0.0;  // keep only what the current query needs
+  taut::pibt8::Pibt8Generator gen(opt);
+  taut::DiscretePlan plan;
+  taut::Stats stats;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const taut::Query q = taut::random_query(g, 20, 0.35, seed, 8);
+    ASSERT_TRUE(gen.generate({g, q}, plan, taut::Deadline::never(), stats).ok());
+    EXPECT_EQ(gen.cache().tables(), 20u);
+    EXPECT_EQ(gen.cache().bytes(), 20 * 2 * g.size());
+    expect_valid_plan(g, q, plan, 8);
+  }
+}
+
+}  // namespace

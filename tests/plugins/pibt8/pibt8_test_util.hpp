@@ -1,0 +1,103 @@
+#pragma once
+// Shared helpers of the pibt8 tests: maps from text, queries by hand, and the
+// full check of a raw plan (legal moves, goals, validator).
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "taut/core/moves.hpp"
+#include "taut/core/plan.hpp"
+#include "taut/core/problem.hpp"
+#include "taut/core/validator.hpp"
+#include "taut/io/movingai.hpp"
+
+namespace pibt8_test {
+
+inline std::string map_path(const std::string& name) {
+  return std::string(TAUT_SOURCE_DIR) + "/maps/" + name;
+}
+
+// Rows of '.' (free) and '@' (blocked); row 0 is y = 0.
+inline taut::Grid grid_from_rows(const std::vector<std::string>& rows) {
+  taut::Grid g(static_cast<int>(rows.front().size()), static_cast<int>(rows.size()));
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x) g.set_blocked(x, y, rows[y][x] != '.');
+  return g;
+}
+
+// Agents with ids 0..n-1 from (start, goal) cells.
+inline taut::Query query_of(const taut::Grid& g,
+                            const std::vector<std::pair<taut::Cell, taut::Cell>>& sg,
+                            double radius) {
+  taut::Query q;
+  for (std::size_t i = 0; i < sg.size(); ++i) {
+    q.agents.push_back({static_cast<int>(i), radius});
+    q.starts.push_back(g.id(sg[i].first));
+    q.goals.push_back(g.id(sg[i].second));
+  }
+  return q;
+}
+
+inline taut::ValidationReport validate_plan(const taut::Grid& g, const taut::Query& q,
+                                            const taut::DiscretePlan& plan) {
+  std::vector<double> radii;
+  for (const auto& a : q.agents) radii.push_back(a.radius);
+  return taut::validate(g, taut::to_trajectories(g, plan), radii);
+}
+
+struct MoveCounts {
+  long orthogonal = 0;
+  long diagonal = 0;
+  long stays = 0;
+};
+
+// Every step is a legal move (no corner cutting; orthogonal only when
+// connectivity is 4), starts first, all goals reached, and the validator
+// finds no collision and no obstacle hit at the query's radii.
+inline MoveCounts expect_valid_plan(const taut::Grid& g, const taut::Query& q,
+                                    const taut::DiscretePlan& plan, int connectivity,
+                                    bool require_goals = true) {
+  MoveCounts counts;
+  EXPECT_FALSE(plan.configs.empty());
+  if (plan.configs.empty()) return counts;
+  EXPECT_EQ(plan.configs.front(), q.starts);
+  if (require_goals) {
+    EXPECT_TRUE(plan.reached_goals);
+    EXPECT_EQ(plan.configs.back(), q.goals);
+  }
+  int illegal = 0;
+  for (int k = 1; k <= plan.steps(); ++k) {
+    EXPECT_EQ(plan.configs[k].size(), q.size());
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const taut::CellId a = plan.configs[k - 1][i], b = plan.configs[k][i];
+      if (!taut::adjacent_or_same(g, a, b, connectivity)) {
+        if (++illegal <= 5)
+          ADD_FAILURE() << "agent " << i << " step " << k << ": (" << g.x_of(a) << ", " << g.y_of(a)
+                        << ") -> (" << g.x_of(b) << ", " << g.y_of(b) << ") is not a legal "
+                        << connectivity << "-connected move";
+        continue;
+      }
+      const int dx = g.x_of(b) - g.x_of(a), dy = g.y_of(b) - g.y_of(a);
+      if (dx == 0 && dy == 0)
+        ++counts.stays;
+      else if (dx != 0 && dy != 0)
+        ++counts.diagonal;
+      else
+        ++counts.orthogonal;
+    }
+  }
+  EXPECT_EQ(illegal, 0);
+  if (connectivity == 4) EXPECT_EQ(counts.diagonal, 0);
+  const taut::ValidationReport report = validate_plan(g, q, plan);
+  EXPECT_TRUE(report.conflicts.empty())
+      << report.conflicts.size() << " colliding pairs, first "
+      << (report.conflicts.empty() ? 0 : report.conflicts[0].a) << "/"
+      << (report.conflicts.empty() ? 0 : report.conflicts[0].b)
+      << " at t=" << (report.conflicts.empty() ? 0.0 : report.conflicts[0].first_contact);
+  EXPECT_TRUE(report.obstacles.empty()) << report.obstacles.size() << " obstacle hits";
+  EXPECT_TRUE(report.malformed.empty());
+  return counts;
+}
+
+}  // namespace pibt8_test
