@@ -5,3 +5,4 @@ set_target_properties(taut_cli PROPERTIES OUTPUT_NAME taut BUILD_RPATH "\$ORIGIN
 target_link_libraries(taut_cli PRIVATE taut CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(taut_cli PRIVATE -Wall -Wextra)
 add_dependencies(taut_cli taut_all_plugins)
+target_compile_definitions(taut_cli PRIVATE TAUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -145,6 +145,15 @@ TEST(PipelineRun, ACollidingPlanIsNeverReportedSolved) {
   EXPECT_FALSE(r.validation.conflicts.empty());
 }
 
+TEST(PipelineRun, AGeneratorClaimingGoalsItDidNotReachIsRefused) {
+  taut::Pipeline p = make(kHeader + "stages = [\"gen\"]\n[gen]\ntype = \"mock_liar\"\n");
+  Instance in;
+  const taut::PipelineResult r = p.run(in.grid, in.query, taut::Deadline::never());
+  EXPECT_EQ(r.status.code, taut::Code::PluginError) << r.status.describe();
+  EXPECT_EQ(r.status.stage, "gen");
+  EXPECT_FALSE(r.solved);
+}
+
 TEST(PipelineRun, BadQueryIsAnInputError) {
   taut::Pipeline p = make(kHeader + "stages = [\"gen\"]\n[gen]\ntype = \"mock_line\"\n");
   Instance in;

@@ -64,6 +64,20 @@ std::string check_endpoints(const Grid& grid, const Query& q, const std::vector<
   return {};
 }
 
+// The generator's contract: configs[0] are the starts, one cell per agent per
+// step, and reached_goals only if the last configuration is the goals.
+std::string check_raw_plan(const Query& q, const DiscretePlan& raw) {
+  if (raw.configs.empty()) return "generator returned no configuration";
+  for (const Configuration& c : raw.configs)
+    if (c.size() != q.size())
+      return "generator returned a configuration of " + std::to_string(c.size()) + " cells for " +
+             std::to_string(q.size()) + " agents";
+  if (raw.configs.front() != q.starts) return "generator's first configuration is not the starts";
+  if (raw.reached_goals && raw.configs.back() != q.goals)
+    return "generator says every agent reached its goal, but its last configuration is not the goals";
+  return {};
+}
+
 }  // namespace
 
 Pipeline::Pipeline(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -123,6 +137,9 @@ PipelineResult Pipeline::run(const Grid& grid, const Query& query, const Deadlin
     if (s.kind == PluginKind::Generator) {
       auto* g = static_cast<ConfigurationGenerator*>(s.plugin.get());
       st = guarded(s.id, s.type, [&] { return g->generate(problem, r.raw, deadline, r.stats); });
+      if (st.ok())
+        if (std::string why = check_raw_plan(query, r.raw); !why.empty())
+          st = Status{Code::PluginError, why, s.id};
     } else {
       if (!have_trajectories) {
         r.trajectories = to_trajectories(grid, r.raw, query.start_time);
@@ -154,7 +171,12 @@ PipelineResult Pipeline::run(const Grid& grid, const Query& query, const Deadlin
   const auto t0 = Clock::now();
   std::vector<double> radii;
   for (const Agent& a : query.agents) radii.push_back(a.radius);
-  r.validation = validate(grid, r.trajectories, radii);
+  try {
+    r.validation = validate(grid, r.trajectories, radii);
+  } catch (const Error& e) {
+    r.status = Status{Code::InvalidPlan, e.what(), "validate"};
+    return finish();
+  }
   r.timings.push_back({"validate", ms_since(t0)});
 
   double makespan = 0.0, soc = 0.0, length = 0.0;

@@ -1,0 +1,76 @@
+#pragma once
+// A spatial hash over the agents' trajectories in time windows, so that
+// "who can come near this box during these times" looks at a few buckets
+// instead of every agent. Buckets are B x B cells and windows W time units; a
+// piece of a trajectory is entered in every (bucket, window) its bounding box
+// touches. Agents also
+// rest at their first waypoint before it and at their last forever after: those
+// resting places are entered once, without a window.
+//
+// The index answers with a superset: when a trajectory changes, its new pieces
+// are added (insert()) and its old entries stay. Callers test each candidate
+// against the agent's current trajectory, so stale entries cost time only.
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "taut/core/grid.hpp"
+#include "taut/core/trajectory.hpp"
+
+namespace taut::sipp {
+
+// One hit: agent `agent` may be near during window `window` (t in
+// [t0 + window W, t0 + (window + 1) W]), or resting (window = kBefore / kAfter).
+struct IndexHit {
+  int agent;
+  std::int32_t window;
+  static constexpr std::int32_t kBefore = -1;
+  static constexpr std::int32_t kAfter = -2;
+  friend bool operator<(const IndexHit& x, const IndexHit& y) {
+    return x.agent != y.agent ? x.agent < y.agent : x.window < y.window;
+  }
+  friend bool operator==(const IndexHit&, const IndexHit&) = default;
+};
+
+class TrajectoryIndex {
+ public:
+  TrajectoryIndex(const Grid& grid, const std::vector<Trajectory>& trajectories, double t0,
+                  int bucket_cells = 8, double window = 4.0);
+
+  // Adds agent's current trajectory over [from, to] (its new pieces after a
+  // change).
+  void insert(int agent, double from, double to);
+
+  // Every (agent, window) whose entry lies within `margin` of the box
+  // [lo, hi] during [from, to] (to may be +inf), sorted, without duplicates.
+  // Resting entries are reported only when the rest overlaps [from, to].
+  void query(const Vec2& lo, const Vec2& hi, double margin, double from, double to,
+             std::vector<IndexHit>& out) const;
+
+  double t0() const { return t0_; }
+  // Time range of one window.
+  double window_start(std::int32_t w) const { return t0_ + w * window_; }
+  double window_length() const { return window_; }
+
+ private:
+  using Key = std::uint64_t;
+  Key key(int bucket, std::int32_t window) const {
+    return (static_cast<Key>(bucket) << 32) | static_cast<std::uint32_t>(window);
+  }
+  int bx(double x) const;
+  int by(double y) const;
+  std::int32_t window_of(double t) const;
+  void add_piece(int agent, const Waypoint& p, const Waypoint& q, std::vector<std::pair<Key, int>>& out) const;
+  void add_rest(int agent, const Vec2& p, std::int32_t which, std::vector<std::pair<Key, int>>& out) const;
+
+  const std::vector<Trajectory>& trajectories_;
+  double t0_;
+  int bucket_;
+  double window_;
+  int nbx_, nby_;
+  std::int32_t max_window_ = 0;
+  std::vector<std::pair<Key, int>> base_;  // sorted
+  std::multimap<Key, int> added_;
+};
+
+}  // namespace taut::sipp

@@ -1,0 +1,20 @@
+taut_add_test(integration_cli_test SOURCES cli_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
+add_dependencies(integration_cli_test taut_cli)
+
+# The default pipeline's plan, checked by an independent exact checker written
+# in Python (tests/tools/check_plan.py shares no code with taut).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  foreach(instance IN ITEMS "warehouse-20-40-10-2-1;warehouse-20-40-10-2-1-random-3;200;0.45"
+                            "Berlin_1_256;Berlin_1_256-random-20;300;0.35")
+    list(GET instance 0 map)
+    list(GET instance 1 scen)
+    list(GET instance 2 agents)
+    list(GET instance 3 radius)
+    set(out ${CMAKE_CURRENT_BINARY_DIR}/independent_${map}.json)
+    add_test(NAME IndependentCheck.${map}
+             COMMAND sh -c "'${PROJECT_BINARY_DIR}/bin/taut' plan --map maps/${map}.map --scen maps/${scen}.scen --agents ${agents} --radius ${radius} -q --out '${out}' && '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${out}' maps/${map}.map --require-goals"
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(IndependentCheck.${map} PROPERTIES TIMEOUT 600)
+  endforeach()
+endif()

@@ -1,0 +1,198 @@
+// The taut command line end to end: plans, validation, exit codes, and bad
+// input that must give one clear line and leave no output file behind.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+CliRun taut(const std::string& args) {
+  const std::string cmd = std::string(TAUT_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("taut_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string tmp(const std::string& name) const { return (dir_ / name).string(); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(tmp(name)) << text;
+    return tmp(name);
+  }
+  fs::path dir_;
+};
+
+const std::string kFix = "tests/fixtures/cli/";
+const std::string kMocks = TAUT_MOCK_PLUGIN_DIR;
+
+// A failed run: the expected code, one line naming `where`, no output file.
+void expect_clean_failure(const CliRun& r, int code, const std::string& where, const std::string& out) {
+  EXPECT_EQ(r.code, code) << r.output;
+  EXPECT_NE(r.output.find(where), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << out;
+}
+
+TEST_F(Cli, HelpOnEverySubcommand) {
+  for (const char* sub : {"", "plan", "validate", "plugins", "slice"}) {
+    const CliRun r = taut(std::string(sub) + " --help");
+    EXPECT_EQ(r.code, 0) << sub << ": " << r.output;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub;
+  }
+  const CliRun none = taut("");
+  EXPECT_EQ(none.code, 33) << none.output;
+}
+
+TEST_F(Cli, PlanWritesAValidPlanFileThatValidates) {
+  const std::string out = tmp("plan.json");
+  const CliRun r = taut("plan --map maps/random-32-32-20.map --scen maps/random-32-32-20-random-1.scen "
+                     "--agents 60 --config configs/raw.toml --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("solved: 60 agents"), std::string::npos) << r.output;
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(out));
+  EXPECT_EQ(j["format"], "taut-plan");
+  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["width"], 32);
+  EXPECT_EQ(j["height"], 32);
+  ASSERT_EQ(j["agents"].size(), 60u);
+  EXPECT_TRUE(j["stats"]["solved"].get<bool>());
+  EXPECT_GT(j["stats"]["timings_ms"]["total"].get<double>(), 0.0);
+  EXPECT_TRUE(j["stats"]["timings_ms"].contains("generator"));
+  for (const auto& a : j["agents"]) {
+    EXPECT_DOUBLE_EQ(a["radius"].get<double>(), 0.35);
+    EXPECT_EQ(a["path"].front()[1], a["start"][0]);
+    EXPECT_EQ(a["path"].front()[2], a["start"][1]);
+    EXPECT_EQ(a["path"].back()[1], a["goal"][0]);
+    EXPECT_EQ(a["path"].back()[2], a["goal"][1]);
+  }
+  const CliRun v = taut("validate " + out + " --map maps/random-32-32-20.map");
+  EXPECT_EQ(v.code, 0) << v.output;
+  EXPECT_NE(v.output.find("ok: 60 agents"), std::string::npos) << v.output;
+}
+
+TEST_F(Cli, ValidateCatchesACollisionWrittenIntoAPlan) {
+  const std::string out = tmp("plan.json");
+  ASSERT_EQ(taut("plan --map " + kFix + "wall-6x4.map --scen " + kFix +
+                 "wall-6x4.scen --agents 2 --config configs/raw.toml -q --out " + out).code, 0);
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(out));
+  // Put agent 1 on agent 0's start at t = 0.
+  j["agents"][1]["path"][0][1] = j["agents"][0]["start"][0];
+  j["agents"][1]["path"][0][2] = j["agents"][0]["start"][1];
+  std::ofstream(out) << j.dump();
+  const CliRun v = taut("validate " + out + " --map " + kFix + "wall-6x4.map");
+  EXPECT_EQ(v.code, 11) << v.output;
+  EXPECT_NE(v.output.find("collision: agents 0 and 1"), std::string::npos) << v.output;
+}
+
+TEST_F(Cli, ValidateRefusesAPlanForAnotherMap) {
+  const std::string out = tmp("plan.json");
+  ASSERT_EQ(taut("plan --map " + kFix + "wall-6x4.map --scen " + kFix +
+                 "wall-6x4.scen --agents 2 --config configs/raw.toml -q --out " + out).code, 0);
+  const CliRun v = taut("validate " + out + " --map maps/random-32-32-20.map");
+  EXPECT_EQ(v.code, 30) << v.output;
+}
+
+TEST_F(Cli, BadMapsAndScenariosAreInputErrors) {
+  const std::string out = tmp("plan.json");
+  const std::string raw = " --config configs/raw.toml --out " + out;
+  expect_clean_failure(taut("plan --map " + kFix + "truncated.map --random 2" + raw), 30,
+                       "truncated.map:7", out);
+  expect_clean_failure(taut("plan --map " + kFix + "wall-6x4.map --scen " + kFix +
+                            "wrong-size.scen --agents 1" + raw), 30, "wrong-size.scen", out);
+  expect_clean_failure(taut("plan --map " + kFix + "wall-6x4.map --scen " + kFix +
+                            "start-on-wall.scen --agents 1" + raw), 30, "start-on-wall.scen:2", out);
+  expect_clean_failure(taut("plan --map " + kFix + "wall-6x4.map --scen " + kFix +
+                            "duplicate-start.scen --agents 2" + raw), 30, "duplicate-start.scen:3", out);
+  expect_clean_failure(taut("plan --map " + kFix + "split-5x3.map --scen " + kFix +
+                            "unreachable.scen --agents 1" + raw), 30, "unreachable.scen:2", out);
+  expect_clean_failure(taut("plan --map " + kFix + "wall-6x4.map --scen " + kFix +
+                            "wall-6x4.scen --agents 3" + raw), 30, "wall-6x4.scen", out);
+  expect_clean_failure(taut("plan --map " + kFix + "missing.map --random 2" + raw), 30, "missing.map",
+                       out);
+  expect_clean_failure(taut("plan --map " + kFix + "wall-6x4.map --random 40" + raw), 30, "40", out);
+}
+
+TEST_F(Cli, BadArgumentsAreUsageErrors) {
+  const std::string out = tmp("plan.json");
+  const std::string base = "plan --map " + kFix + "wall-6x4.map --config configs/raw.toml --out " + out;
+  expect_clean_failure(taut(base + " --random 2 --radius 0.5"), 33, "radius", out);
+  expect_clean_failure(taut(base + " --random 2 --radius 0"), 33, "radius", out);
+  expect_clean_failure(taut(base), 33, "--random", out);
+  expect_clean_failure(taut(base + " --random 2 --agents x"), 33, "agents", out);
+}
+
+TEST_F(Cli, ConfigErrorsNameFileLineAndColumn) {
+  const std::string out = tmp("plan.json");
+  const std::string cfg = write("typo.toml", "[pipeline]\nstages = [\"generator\"]\n\n[generator]\n"
+                                             "type = \"pibt8\"\nconectivity = 8\n");
+  const CliRun r = taut("plan --map " + kFix + "wall-6x4.map --random 2 --config " + cfg + " --out " + out);
+  expect_clean_failure(r, 31, cfg + ":6:1: generator.conectivity", out);
+  const std::string bad = write("bad.toml", "[pipeline]\nstages = [\"generator\"\n");
+  const CliRun r2 = taut("plan --map " + kFix + "wall-6x4.map --random 2 --config " + bad + " --out " + out);
+  EXPECT_EQ(r2.code, 31) << r2.output;
+  EXPECT_TRUE(std::regex_search(r2.output, std::regex(bad + ":\\d+:\\d+: "))) << r2.output;
+}
+
+TEST_F(Cli, PluginErrorsAreBandedAndNamed) {
+  const std::string out = tmp("plan.json");
+  auto config = [&](const std::string& type, const std::string& extra) {
+    return write(type + ".toml", "[pipeline]\nstages = [\"generator\"]\nplugin_path = [\"" + kMocks +
+                                     "\"]\n[generator]\ntype = \"" + type + "\"\n" + extra);
+  };
+  const std::string base = "plan --map " + kFix + "wall-6x4.map --random 2 --out " + out + " --config ";
+  expect_clean_failure(taut(base + config("no_such_plugin", "")), 32, "unknown plugin type", out);
+  expect_clean_failure(taut(base + config("mock_missing_symbol", "")), 32, "refused", out);
+  expect_clean_failure(taut(base + config("mock_bad_abi", "")), 32, "mock_bad_abi", out);
+  expect_clean_failure(taut(base + config("mock_throwing", "fail_in = \"generate\"\n")), 32,
+                       "mock generate failure", out);
+  expect_clean_failure(taut(base + config("mock_throwing", "fail_in = \"configure\"\n")), 32,
+                       "mock configure failure", out);
+}
+
+TEST_F(Cli, PluginsListsKindsTypesAndRefusedFiles) {
+  const CliRun r = taut("plugins --path " + kMocks);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("generator\\s+pibt8\\s+1\\s+\\S+taut_pibt8\\.so")))
+      << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("graph\\s+movingai\\s+1\\s+\\(built-in\\)")));
+  EXPECT_NE(r.output.find("refused " + kMocks + "/taut_mock_bad_abi.so: built for plugin ABI 101"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("undefined symbol"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, AFailedRunKeepsAnExistingOutputFileIntact) {
+  const std::string out = write("plan.json", "previous content");
+  const CliRun r = taut("plan --map " + kFix + "truncated.map --random 2 --config configs/raw.toml --out " + out);
+  EXPECT_EQ(r.code, 30);
+  std::ifstream in(out);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "previous content");
+}
+
+}  // namespace

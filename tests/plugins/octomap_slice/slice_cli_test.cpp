@@ -1,0 +1,164 @@
+// `taut slice` end to end through the built command-line program.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
+
+#include <octomap/ColorOcTree.h>
+
+#include "octree_slicer.hpp"
+#include "taut/io/movingai.hpp"
+#include "temp_dir.hpp"
+
+namespace taut::octomap_slice {
+namespace {
+
+using testing::read_bytes;
+using testing::TempDir;
+
+const std::string kGeb079 = TAUT_SOURCE_DIR "/maps/geb079.bt";
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+class SliceCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::filesystem::exists(TAUT_CLI)) GTEST_SKIP() << "no " << TAUT_CLI;
+  }
+  CliRun taut(const std::string& args) {
+    const std::string out = scratch_.file("stdout"), err = scratch_.file("stderr");
+    const std::string cmd = std::string("'") + TAUT_CLI + "' " + args + " >'" + out + "' 2>'" + err + "'";
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_bytes(out), read_bytes(err)};
+  }
+  // A failing run: exit `code`, one line "taut: ..." saying `what`, no output at all.
+  void expect_failure(const std::string& args, int code, const std::string& what) {
+    TempDir out;
+    const CliRun r = taut("slice " + args + " --out '" + out.file("x.map") + "'");
+    EXPECT_EQ(r.code, code) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("taut: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+    EXPECT_TRUE(std::filesystem::is_empty(out.path())) << args;
+  }
+
+  TempDir scratch_;
+};
+
+struct Pgm {
+  int width = 0, height = 0, maxval = 0;
+  std::string pixels;
+};
+
+Pgm read_pgm(const std::string& path) {
+  const std::string bytes = read_bytes(path);
+  std::istringstream in(bytes);
+  Pgm p;
+  std::string magic;
+  in >> magic >> p.width >> p.height >> p.maxval;
+  EXPECT_EQ(magic, "P5");
+  in.get();  // the single whitespace before the raster
+  p.pixels = bytes.substr(static_cast<std::size_t>(in.tellg()));
+  return p;
+}
+
+std::size_t count(const std::string& s, char c) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), c)); }
+
+TEST_F(SliceCommand, HelpListsTheFlags) {
+  const CliRun r = taut("slice --help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* flag : {"--octomap", "--z-min", "--z-max", "--resolution", "--unknown", "--inflate",
+                           "--min-occupied", "--out"})
+    EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
+}
+
+TEST_F(SliceCommand, WritesMapFrameImageAndYaml) {
+  TempDir dir;
+  const CliRun r = taut("slice --octomap '" + kGeb079 + "' --z-min 0.1 --z-max 1.8 --out '" +
+                     dir.file("geb079.map") + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  // Exactly the four files: no temporary left behind.
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) names.push_back(e.path().filename());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"geb079.json", "geb079.map", "geb079.pgm", "geb079.yaml"}));
+
+  const Slice s = slice_octree(load_octree(kGeb079), SliceOptions{});
+  const Grid map = read_movingai_map(dir.file("geb079.map"));
+  EXPECT_EQ(map.width(), 487);
+  EXPECT_EQ(map.height(), 187);
+  EXPECT_EQ(map.free_count(), s.counts.free);  // unknown plans as blocked
+
+  const Pgm pgm = read_pgm(dir.file("geb079.pgm"));
+  EXPECT_EQ(pgm.width, 487);
+  EXPECT_EQ(pgm.height, 187);
+  EXPECT_EQ(pgm.maxval, 255);
+  ASSERT_EQ(pgm.pixels.size(), 487u * 187u);
+  EXPECT_EQ(count(pgm.pixels, static_cast<char>(254)), s.counts.free);
+  EXPECT_EQ(count(pgm.pixels, static_cast<char>(0)), s.counts.occupied);
+  EXPECT_EQ(count(pgm.pixels, static_cast<char>(205)), s.counts.unknown);
+  for (int y = 0; y < map.height(); ++y)  // same orientation as the .map: row 0 on top
+    for (int x = 0; x < map.width(); ++x)
+      ASSERT_EQ(static_cast<unsigned char>(pgm.pixels[y * 487 + x]) == 254, map.free(x, y)) << x << "," << y;
+
+  const std::string yaml = read_bytes(dir.file("geb079.yaml"));
+  for (const char* line : {"image: geb079.pgm\n", "resolution: 0.08\n", "origin: [-8.0, -7.52, 0.0]\n",
+                           "negate: 0\n", "occupied_thresh: 0.65\n", "free_thresh: 0.196\n",
+                           "mode: trinary\n"})
+    EXPECT_NE(yaml.find(line), std::string::npos) << line << " in\n" << yaml;
+
+  const std::string json = read_bytes(dir.file("geb079.json"));
+  for (const char* field : {"\"origin\": [\n    -8.0,\n    -7.52\n  ]", "\"resolution\": 0.08",
+                            "\"width\": 487", "\"height\": 187", "\"format\": \"taut-world-frame\""})
+    EXPECT_NE(json.find(field), std::string::npos) << field << " in\n" << json;
+  EXPECT_NE(r.out.find("487 x 187"), std::string::npos) << r.out;
+}
+
+TEST_F(SliceCommand, OptionsReachThePlugin) {
+  TempDir dir;
+  const CliRun r = taut("slice --octomap '" + kGeb079 +
+                     "' --z-min 0.1 --z-max 1.8 --resolution 0.16 --unknown free --inflate 0.16 "
+                     "--min-occupied 2 --out '" + dir.file("coarse.map") + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  SliceOptions o;
+  o.cell_voxels = 2;
+  o.unknown = UnknownPolicy::Free;
+  o.inflate = 0.16;
+  o.min_occupied = 2;
+  const Slice s = slice_octree(load_octree(kGeb079), o);
+  const Grid map = read_movingai_map(dir.file("coarse.map"));
+  EXPECT_EQ(map.width(), 244);
+  EXPECT_EQ(map.height(), 94);
+  EXPECT_EQ(map.free_count(), s.grid.free_count());
+  const Pgm pgm = read_pgm(dir.file("coarse.pgm"));
+  EXPECT_EQ(count(pgm.pixels, static_cast<char>(254)) + count(pgm.pixels, static_cast<char>(205)),
+            map.free_count());
+  EXPECT_NE(read_bytes(dir.file("coarse.yaml")).find("resolution: 0.16\n"), std::string::npos);
+}
+
+TEST_F(SliceCommand, BadInputWritesNothing) {
+  TempDir in;
+  const std::string text = in.write("notes.bt", "not an octree\n");
+  octomap::ColorOcTree colour(0.1);
+  colour.updateNode(octomap::point3d(0.05f, 0.05f, 0.5f), true);
+  ASSERT_TRUE(colour.write(in.file("colour.ot")));
+  octomap::OcTree empty(0.1);
+  ASSERT_TRUE(empty.writeBinary(in.file("empty.bt")));
+  const std::string band = " --z-min 0.1 --z-max 1.8";
+  expect_failure("--octomap '" + in.file("missing.bt") + "'" + band, 30, "no such file");
+  expect_failure("--octomap '" + text + "'" + band, 30, "not an OctoMap file");
+  expect_failure("--octomap '" + in.file("colour.ot") + "'" + band, 30, "ColorOcTree");
+  expect_failure("--octomap '" + in.file("empty.bt") + "'" + band, 30, "empty");
+  expect_failure("--octomap '" + kGeb079 + "' --z-min 1.8 --z-max 0.1", 31, "--z-min");
+  expect_failure("--octomap '" + kGeb079 + "'" + band + " --resolution 0.1", 31, "--resolution");
+  expect_failure("--octomap '" + kGeb079 + "'" + band + " --unknown maybe", 33, "--unknown");
+  expect_failure("--octomap '" + kGeb079 + "' --z-min 0.1", 33, "--z-max");
+}
+
+}  // namespace
+}  // namespace taut::octomap_slice
