@@ -6,5 +6,6 @@ taut_add_plugin(pibt8 SOURCES
   move_table.cpp
   pibt.cpp
   pibt8.cpp
-  priorities.cpp)
+  priorities.cpp
+  LIBRARIES Threads::Threads)
 target_compile_options(taut_plugin_pibt8 PRIVATE -Wall -Wextra)

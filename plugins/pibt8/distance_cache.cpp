@@ -1,6 +1,7 @@
 #include "distance_cache.hpp"
 
 #include <algorithm>
+#include <thread>
 
 namespace taut::pibt8 {
 
@@ -54,6 +55,31 @@ const DistanceTable& DistanceCache::get(CellId goal, bool& built) {
   }
   s.last_used = epoch_;
   return *s.table;
+}
+
+std::size_t DistanceCache::prefetch(const std::vector<CellId>& goals, unsigned threads) {
+  std::vector<CellId> missing;
+  for (CellId g : goals)
+    if (!slots_[g].table) missing.push_back(g);
+  std::sort(missing.begin(), missing.end());
+  missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
+  std::vector<std::unique_ptr<DistanceTable>> built(missing.size());
+  const unsigned workers = std::max(1u, std::min<unsigned>(threads, unsigned(missing.size() / 8)));
+  auto work = [&](unsigned w, DistanceTableBuilder& builder) {
+    for (std::size_t k = w; k < missing.size(); k += workers)
+      built[k] = std::make_unique<DistanceTable>(builder.build(moves_, missing[k]));
+  };
+  std::vector<DistanceTableBuilder> builders(workers - 1);
+  std::vector<std::thread> pool;
+  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w, std::ref(builders[w - 1]));
+  work(0, builder_);
+  for (auto& t : pool) t.join();
+  for (std::size_t k = 0; k < missing.size(); ++k) {
+    bytes_ += built[k]->bytes();
+    ++held_;
+    slots_[missing[k]].table = std::move(built[k]);
+  }
+  return missing.size();
 }
 
 void DistanceCache::evict(std::size_t budget_bytes) {

@@ -24,6 +24,10 @@ class DistanceCache {
   // The table of `goal`, built if missing (`built` says so). The reference
   // stays valid until the next attach() or evict().
   const DistanceTable& get(CellId goal, bool& built);
+  // Builds the missing tables of `goals` on up to `threads` threads (tables
+  // are independent, so the result is the same for any thread count).
+  // Returns how many were built.
+  std::size_t prefetch(const std::vector<CellId>& goals, unsigned threads);
   // Drops least recently used tables not fetched in this query until at most
   // `budget_bytes` are held.
   void evict(std::size_t budget_bytes);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <thread>
 
 #include "lacam.hpp"
 #include "move_table.hpp"
@@ -47,6 +48,8 @@ Status Pibt8Generator::configure(const Params& params) {
                 "must be >= 0 (0 picks a cap from search_mb), not " + std::to_string(nodes));
   const double search_mb = params.get_double("search_mb", options_.search_mb);
   if (!(search_mb > 0.0)) params.fail("search_mb", "must be > 0");
+  options_.table_threads = static_cast<int>(params.get_int("table_threads", options_.table_threads));
+  if (options_.table_threads < 0) params.fail("table_threads", "must be >= 0 (0: one per core)");
   const double cache_mb = params.get_double("table_cache_mb", options_.table_cache_mb);
   if (!(cache_mb >= 0.0)) params.fail("table_cache_mb", "must be >= 0");
   options_.connectivity = int(conn);
@@ -78,6 +81,9 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, const Deadline& dead
   tables.assign(query.size(), nullptr);
   longest = 0.0;
   int built = 0;
+  const unsigned threads = options_.table_threads > 0 ? unsigned(options_.table_threads)
+                                                      : std::thread::hardware_concurrency();
+  const std::size_t prebuilt = cache_.prefetch(query.goals, threads);
   for (std::size_t i = 0; i < query.size(); ++i) {
     if (deadline.expired()) return deadline_status(deadline, "while building distance tables");
     bool fresh = false;
@@ -92,6 +98,7 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, const Deadline& dead
     longest = std::max(longest, tables[i]->cells(query.starts[i]));
   }
   cache_.evict(std::size_t(options_.table_cache_mb * 1048576.0));
+  built += int(prebuilt);
   stats["distance_tables"] = built;
   stats["distance_tables_reused"] = double(query.size()) - built;
   stats["distance_table_ms"] = ms_since(t0);

@@ -24,6 +24,7 @@ struct Pibt8Options {
   double search_mb = 1024.0;   // LaCAM's memory budget
   std::int64_t seed = 0;
   double table_cache_mb = 1024.0;
+  int table_threads = 0;          // threads building distance tables (0: one per core)
   bool clearing = true;
   bool waiting = true;
   // Only for tests: false drops the disk-safe rule (vertex and swap checks

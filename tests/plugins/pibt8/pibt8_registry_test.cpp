@@ -38,6 +38,26 @@ TEST(Pibt8Module, LoadsThroughTheRegistryAndPlans) {
   EXPECT_GT(stats.at("pibt_steps"), 0);
 }
 
+TEST(Pibt8Module, TableThreadsDoNotChangeThePlan) {
+  taut::Registry registry;
+  registry.add_search_path(TAUT_PLUGIN_DIR);
+  registry.scan();
+  const taut::Grid grid = taut::read_movingai_map(map_path("warehouse-20-40-10-2-1.map"));
+  const taut::Query query = taut::random_query(grid, 120, 0.35, 9, 8);
+  std::vector<taut::DiscretePlan> plans;
+  for (const char* threads : {"table_threads = 1", "table_threads = 2", "table_threads = 3"}) {
+    auto gen = registry.create<taut::ConfigurationGenerator>("pibt8");
+    ASSERT_TRUE(gen->configure(taut::Params::from_toml(threads)).ok());
+    taut::DiscretePlan plan;
+    taut::Stats stats;
+    ASSERT_TRUE(gen->generate({grid, query}, plan, taut::Deadline::never(), stats).ok());
+    EXPECT_EQ(stats.at("distance_tables"), 120) << threads;
+    plans.push_back(std::move(plan));
+  }
+  EXPECT_EQ(plans[0].configs, plans[1].configs);
+  EXPECT_EQ(plans[0].configs, plans[2].configs);
+}
+
 TEST(Pibt8Module, BadParameterThroughTheModuleIsAConfigError) {
   taut::Registry registry;
   registry.add_search_path(TAUT_PLUGIN_DIR);
