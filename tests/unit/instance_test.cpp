@@ -8,27 +8,17 @@
 #include <set>
 #include <string>
 
+#include "common/io_helpers.hpp"
 #include "taut/core/status.hpp"
 
 using namespace taut;
+using namespace taut::test_support;
 
 namespace {
 
 const std::string kFixtures = "tests/fixtures/io/";
 
-template <typename F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), Code::InputError) << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "no error thrown";
-  return "";
-}
 
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 // five_by_three.map:
 //   .@..T

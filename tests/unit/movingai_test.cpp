@@ -9,54 +9,19 @@
 #include <sstream>
 #include <string>
 
+#include "common/io_helpers.hpp"
 #include "taut/core/status.hpp"
 
 namespace fs = std::filesystem;
 using namespace taut;
+using namespace taut::test_support;
 
 namespace {
 
 const std::string kFixtures = "tests/fixtures/io/";
 
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("taut_movingai_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(file(name), std::ios::binary) << text;
-    return file(name);
-  }
 
- private:
-  fs::path path_;
-};
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// The message of the InputError that `f` throws ("" if it throws none).
-template <typename F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), Code::InputError) << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "no error thrown";
-  return "";
-}
 
 std::string map_error(const std::string& text) {
   return input_error([&] { parse_movingai_map(text, "dir/bad.map"); });
@@ -109,7 +74,7 @@ TEST(MovingAiMap, OtherTerrainIsBlocked) {
 }
 
 TEST(MovingAiMap, CrlfAndMissingFinalNewline) {
-  TempDir dir;
+  TempDir dir("taut_movingai");
   const std::string lf = slurp(kFixtures + "five_by_three.map");
   std::string crlf;
   for (char c : lf) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
@@ -125,7 +90,7 @@ TEST(MovingAiMap, CrlfAndMissingFinalNewline) {
 }
 
 TEST(MovingAiMap, RoundTrip) {
-  TempDir dir;
+  TempDir dir("taut_movingai");
   for (const std::string path : {kFixtures + "five_by_three.map", std::string("maps/warehouse-20-40-10-2-1.map")}) {
     const Grid a = read_movingai_map(path);
     const std::string out = dir.file("copy.map");

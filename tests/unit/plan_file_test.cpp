@@ -15,62 +15,20 @@
 #include <sstream>
 #include <string>
 
+#include "common/io_helpers.hpp"
 #include "taut/core/status.hpp"
 
 namespace fs = std::filesystem;
 using namespace taut;
+using namespace taut::test_support;
 
 namespace {
 
 const std::string kFixtures = "tests/fixtures/io/";
 
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("taut_plan_file_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(file(name), std::ios::binary) << text;
-    return file(name);
-  }
-  std::vector<std::string> listing() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path_)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
 
- private:
-  fs::path path_;
-};
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
-template <typename F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), Code::InputError) << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "no error thrown";
-  return "";
-}
-
-bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 PlanFile sample_plan() {
   PlanFile p;
@@ -146,7 +104,7 @@ TEST(PlanFile, JsonLayout) {
 }
 
 TEST(PlanFile, RoundTripIsExact) {
-  TempDir dir;
+  TempDir dir("taut_plan_file");
   const PlanFile p = sample_plan();
   const std::string path = dir.file("plan.json");
   write_plan_file(p, path);
@@ -162,7 +120,7 @@ TEST(PlanFile, RoundTripIsExact) {
 }
 
 TEST(PlanFile, EmptyPlanAndNonFiniteStats) {
-  TempDir dir;
+  TempDir dir("taut_plan_file");
   PlanFile p;
   p.map = "m";
   p.width = 2;
@@ -205,7 +163,7 @@ TEST(PlanFile, ReadsHandWrittenFile) {
 }
 
 TEST(PlanFile, SyntaxErrorGivesLineAndColumn) {
-  TempDir dir;
+  TempDir dir("taut_plan_file");
   // Line 3 of the fixture is `  "version": 1,`; drop its colon.
   const std::string path = dir.write("bad.json", edited("\"version\": 1", "\"version\" 1"));
   const std::string msg = input_error([&] { read_plan_file(path); });
@@ -215,7 +173,7 @@ TEST(PlanFile, SyntaxErrorGivesLineAndColumn) {
 }
 
 TEST(PlanFile, StructureErrorsNameFileAndPlace) {
-  TempDir dir;
+  TempDir dir("taut_plan_file");
   struct Case {
     std::string from, to;
     std::vector<std::string> what;
@@ -252,7 +210,7 @@ TEST(PlanFile, StructureErrorsNameFileAndPlace) {
 }
 
 TEST(AtomicWrite, MissingFolderCreatesNothing) {
-  TempDir dir;
+  TempDir dir("taut_plan_file");
   const std::string path = dir.file("no/such/folder/plan.json");
   const std::string msg = input_error([&] { write_plan_file(sample_plan(), path); });
   EXPECT_TRUE(contains(msg, path)) << msg;
@@ -261,7 +219,7 @@ TEST(AtomicWrite, MissingFolderCreatesNothing) {
 }
 
 TEST(AtomicWrite, FailedRenameLeavesTargetAndNoTemporary) {
-  TempDir dir;
+  TempDir dir("taut_plan_file");
   // The target is a non-empty folder: rename(2) cannot replace it.
   fs::create_directories(dir.path() / "target" / "inside");
   const std::string path = dir.file("target");
@@ -272,7 +230,7 @@ TEST(AtomicWrite, FailedRenameLeavesTargetAndNoTemporary) {
 }
 
 TEST(AtomicWrite, FailedWriteKeepsTheOldFile) {
-  TempDir dir;
+  TempDir dir("taut_plan_file");
   const std::string path = dir.write("plan.json", "old contents\n");
   // Cap the file size so that write(2) fails half-way (EFBIG), whoever runs the test.
   rlimit saved{};
@@ -296,7 +254,7 @@ TEST(AtomicWrite, FailedWriteKeepsTheOldFile) {
 }
 
 TEST(AtomicWrite, ReadOnlyFolderKeepsTheOldFile) {
-  TempDir dir;
+  TempDir dir("taut_plan_file");
   const std::string path = dir.write("plan.json", "old contents\n");
   fs::permissions(dir.path(), fs::perms::owner_read | fs::perms::owner_exec);
   // Whether writing fails depends on who runs the test (root ignores the
@@ -320,7 +278,7 @@ TEST(AtomicWrite, ReadOnlyFolderKeepsTheOldFile) {
 }
 
 TEST(AtomicWrite, RelativePathAndFileMode) {
-  TempDir dir;
+  TempDir dir("taut_plan_file");
   const auto cwd = fs::current_path();
   fs::current_path(dir.path());
   write_file_atomically("here.txt", "abc");
