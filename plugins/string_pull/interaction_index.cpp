@@ -16,49 +16,7 @@ std::size_t hash_slot(std::int32_t bucket, std::size_t mask) {
   return (static_cast<std::uint32_t>(bucket) * 2654435761u) & mask;
 }
 
-// Liang-Barsky: does the segment [a, b] meet the closed box [lo, hi]?
-bool segment_meets_box(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi) {
-  double t0 = 0.0, t1 = 1.0;
-  const Vec2 d = b - a;
-  const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
-  const double q[4] = {a.x() - lo.x(), hi.x() - a.x(), a.y() - lo.y(), hi.y() - a.y()};
-  for (int i = 0; i < 4; ++i) {
-    if (p[i] == 0.0) {
-      if (q[i] < 0.0) return false;
-    } else {
-      const double t = q[i] / p[i];
-      if (p[i] < 0.0) t0 = std::max(t0, t);
-      else t1 = std::min(t1, t);
-      if (t0 > t1) return false;
-    }
-  }
-  return true;
-}
-
-double point_box_distance(const Vec2& p, const Vec2& lo, const Vec2& hi) {
-  const double dx = std::max({lo.x() - p.x(), 0.0, p.x() - hi.x()});
-  const double dy = std::max({lo.y() - p.y(), 0.0, p.y() - hi.y()});
-  return std::hypot(dx, dy);
-}
-
-double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double len2 = d.squaredNorm();
-  const double s = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (a + s * d - p).norm();
-}
-
 }  // namespace
-
-// Distance between the segment [a, b] and the closed box [lo, hi]: zero if
-// they meet, else attained at an endpoint of the segment or a box corner.
-double segment_box_distance(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi) {
-  if (segment_meets_box(a, b, lo, hi)) return 0.0;
-  double best = std::min(point_box_distance(a, lo, hi), point_box_distance(b, lo, hi));
-  for (double x : {lo.x(), hi.x()})
-    for (double y : {lo.y(), hi.y()}) best = std::min(best, point_segment_distance({x, y}, a, b));
-  return best;
-}
 
 InteractionIndex::InteractionIndex(const Grid& grid, const DiscretePlan& plan, int interaction_hops,
                                    int region_hops)

@@ -22,10 +22,6 @@
 
 namespace taut::string_pull {
 
-// Distance between the segment [a, b] and the closed box [lo, hi] (zero if
-// they meet).
-double segment_box_distance(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi);
-
 class InteractionIndex {
  public:
   static constexpr int kBucket = 8;

@@ -48,9 +48,9 @@ std::optional<Interval> unsafe_interval(const RelativeMotion& m, double R) {
 
 namespace {
 
-double point_square_distance(const Vec2& p, int cx, int cy) {
-  const double dx = std::max(std::abs(p.x() - cx) - 0.5, 0.0);
-  const double dy = std::max(std::abs(p.y() - cy) - 0.5, 0.0);
+double point_box_distance(const Vec2& p, const Vec2& lo, const Vec2& hi) {
+  const double dx = std::max({lo.x() - p.x(), 0.0, p.x() - hi.x()});
+  const double dy = std::max({lo.y() - p.y(), 0.0, p.y() - hi.y()});
   return std::hypot(dx, dy);
 }
 
@@ -61,13 +61,12 @@ double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
   return (a + s * d - p).norm();
 }
 
-// Liang-Barsky: does the segment meet the closed square?
-bool segment_meets_square(const Vec2& a, const Vec2& b, int cx, int cy) {
+// Liang-Barsky: does the segment meet the closed box?
+bool segment_meets_box(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi) {
   double t0 = 0.0, t1 = 1.0;
   const Vec2 d = b - a;
   const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
-  const double q[4] = {a.x() - (cx - 0.5), (cx + 0.5) - a.x(), a.y() - (cy - 0.5),
-                       (cy + 0.5) - a.y()};
+  const double q[4] = {a.x() - lo.x(), hi.x() - a.x(), a.y() - lo.y(), hi.y() - a.y()};
   for (int i = 0; i < 4; ++i) {
     if (p[i] == 0.0) {
       if (q[i] < 0.0) return false;
@@ -117,13 +116,16 @@ double border_clearance(const Grid& g, const Vec2& p) {
 
 }  // namespace
 
-double segment_cell_distance(const Vec2& a, const Vec2& b, int cx, int cy) {
-  if (segment_meets_square(a, b, cx, cy)) return 0.0;
-  double best = std::min(point_square_distance(a, cx, cy), point_square_distance(b, cx, cy));
-  for (int sx = -1; sx <= 1; sx += 2)
-    for (int sy = -1; sy <= 1; sy += 2)
-      best = std::min(best, point_segment_distance(Vec2(cx + 0.5 * sx, cy + 0.5 * sy), a, b));
+double segment_box_distance(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi) {
+  if (segment_meets_box(a, b, lo, hi)) return 0.0;
+  double best = std::min(point_box_distance(a, lo, hi), point_box_distance(b, lo, hi));
+  for (double x : {lo.x(), hi.x()})
+    for (double y : {lo.y(), hi.y()}) best = std::min(best, point_segment_distance(Vec2(x, y), a, b));
   return best;
+}
+
+double segment_cell_distance(const Vec2& a, const Vec2& b, int cx, int cy) {
+  return segment_box_distance(a, b, Vec2(cx - 0.5, cy - 0.5), Vec2(cx + 0.5, cy + 0.5));
 }
 
 bool segment_clear(const Grid& g, const Vec2& a, const Vec2& b, double r) {

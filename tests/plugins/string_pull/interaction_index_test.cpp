@@ -14,7 +14,7 @@ namespace {
 
 using namespace string_pull_test;
 using taut::string_pull::InteractionIndex;
-using taut::string_pull::segment_box_distance;
+using taut::segment_box_distance;
 
 TEST(InteractionIndex, SegmentBoxDistanceByHand) {
   const Vec2 lo(1.5, 1.5), hi(4.5, 4.5);

@@ -43,6 +43,10 @@ struct Interval {
 };
 TAUT_API std::optional<Interval> unsafe_interval(const RelativeMotion& m, double R);
 
+// Distance from the segment [a, b] to the closed axis-aligned box [lo, hi];
+// zero if they meet.
+TAUT_API double segment_box_distance(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi);
+
 // Distance from the segment [a, b] to the closed square of cell (cx, cy);
 // zero if the segment meets the square.
 TAUT_API double segment_cell_distance(const Vec2& a, const Vec2& b, int cx, int cy);
