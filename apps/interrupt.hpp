@@ -1,0 +1,16 @@
+#pragma once
+// Ctrl-C for long commands: the first SIGINT or SIGTERM raises one
+// process-wide cancel flag (pass it to a taut::Deadline; work stops at its
+// next check and the command exits 21 with what it finished kept); a second
+// signal ends the process at once.
+#include <atomic>
+
+namespace taut::cli {
+
+// Installs the handlers on first use and returns the flag they raise.
+const std::atomic<bool>* interrupt_flag();
+
+// True once SIGINT or SIGTERM has arrived.
+bool interrupted();
+
+}  // namespace taut::cli
