@@ -1,7 +1,6 @@
 # The "sipp" conflict resolver (see README.md).
 set(TAUT_SIPP_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/contact.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/trajectory_index.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/moving_obstacles.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/safe_intervals.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sipp_planner.cpp

@@ -28,7 +28,7 @@
 #include "taut/core/problem.hpp"
 #include "taut/core/status.hpp"
 #include "taut/core/validator.hpp"
-#include "trajectory_index.hpp"
+#include "taut/core/trajectory_index.hpp"
 
 namespace taut::sipp {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "contact.hpp"
-#include "trajectory_index.hpp"
+#include "taut/core/trajectory_index.hpp"
 
 namespace taut::sipp {
 

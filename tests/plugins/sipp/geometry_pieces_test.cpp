@@ -11,7 +11,7 @@
 #include "moving_obstacles.hpp"
 #include "safe_intervals.hpp"
 #include "taut/core/validator.hpp"
-#include "trajectory_index.hpp"
+#include "taut/core/trajectory_index.hpp"
 
 namespace taut::sipp {
 namespace {

@@ -1,4 +1,5 @@
 #pragma once
+// Used by the SIPP resolver and the exact string puller.
 // A spatial hash over the agents' trajectories in time windows, so that
 // "who can come near this box during these times" looks at a few buckets
 // instead of every agent. Buckets are B x B cells and windows W time units; a
@@ -14,10 +15,11 @@
 #include <map>
 #include <vector>
 
+#include "taut/core/export.hpp"
 #include "taut/core/grid.hpp"
 #include "taut/core/trajectory.hpp"
 
-namespace taut::sipp {
+namespace taut {
 
 // One hit: agent `agent` may be near during window `window` (t in
 // [t0 + window W, t0 + (window + 1) W]), or resting (window = kBefore / kAfter).
@@ -32,7 +34,7 @@ struct IndexHit {
   friend bool operator==(const IndexHit&, const IndexHit&) = default;
 };
 
-class TrajectoryIndex {
+class TAUT_API TrajectoryIndex {
  public:
   TrajectoryIndex(const Grid& grid, const std::vector<Trajectory>& trajectories, double t0,
                   int bucket_cells = 8, double window = 4.0);
@@ -73,4 +75,4 @@ class TrajectoryIndex {
   std::multimap<Key, int> added_;
 };
 
-}  // namespace taut::sipp
+}  // namespace taut

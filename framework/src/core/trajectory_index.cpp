@@ -1,9 +1,9 @@
-#include "trajectory_index.hpp"
+#include "taut/core/trajectory_index.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace taut::sipp {
+namespace taut {
 
 namespace {
 // Window numbers of the resting entries; kept apart from the unit windows.
@@ -122,4 +122,4 @@ void TrajectoryIndex::query(const Vec2& lo, const Vec2& hi, double margin, doubl
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
-}  // namespace taut::sipp
+}  // namespace taut
