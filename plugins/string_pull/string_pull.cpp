@@ -67,6 +67,8 @@ Status StringPullSmoother::configure(const Params& params) {
   options_.rule = rule == "farthest" ? PullRule::Farthest : PullRule::FirstFailure;
   options_.lower_bound = params.get_bool("lower_bound", options_.lower_bound);
   options_.count_intersections = params.get_bool("count_intersections", options_.count_intersections);
+  options_.exact = params.get_bool("exact", options_.exact);
+  if (options_.exact) read_exact_options(params, options_.exact_options);
   return Status::success();
 }
 
@@ -79,28 +81,45 @@ Status StringPullSmoother::smooth(const Problem& problem, const DiscretePlan& ra
     return Status::error(Code::InputError, "string_pull: " + why);
 
   const auto t0 = std::chrono::steady_clock::now();
+  if (options_.exact) {
+    if (Status st = smooth_exact(problem, raw, options_, trajectories, stats, deadline); !st.ok()) return st;
+    stats["smooth_ms"] = ms_since(t0);
+    add_stats(problem, raw, trajectories, stats);
+    return Status::success();
+  }
   std::optional<InteractionIndex> index;
   if (options_.critical_regions) index.emplace(grid, raw, options_.interaction_hops, options_.region_hops);
   const StringPuller puller(grid, raw, index ? &*index : nullptr, options_.rule);
 
   std::vector<Trajectory> out(query.size());
-  double before = 0.0, after = 0.0, critical = 0.0;
+  double critical = 0.0;
   for (std::size_t i = 0; i < query.size(); ++i) {
     if (i % 32 == 0 && deadline.expired()) return deadline_status(deadline, "pulling strings");
     const int agent = static_cast<int>(i);
     if (index)
       for (char c : puller.critical_steps(agent)) critical += c;
     out[i] = puller.trajectory(agent, puller.pull(agent, query.agents[i].radius), query.start_time);
-    before += raw_length(grid, raw, i);
-    after += out[i].length();
   }
   trajectories = std::move(out);
   stats["smooth_ms"] = ms_since(t0);
+  // Waypoints kept because their agent interacts (first and last included).
+  if (index) stats["critical_waypoints"] = critical;
+  add_stats(problem, raw, trajectories, stats);
+  return Status::success();
+}
+
+void StringPullSmoother::add_stats(const Problem& problem, const DiscretePlan& raw,
+                                   const std::vector<Trajectory>& trajectories, Stats& stats) const {
+  const Grid& grid = problem.grid;
+  const Query& query = problem.query;
+  double before = 0.0, after = 0.0;
+  for (std::size_t i = 0; i < query.size(); ++i) {
+    before += raw_length(grid, raw, i);
+    after += trajectories[i].length();
+  }
   stats["raw_length"] = before;
   stats["length"] = after;
   stats["reduction"] = before > 0.0 ? (before - after) / before : 0.0;
-  // Waypoints kept because their agent interacts (first and last included).
-  if (index) stats["critical_waypoints"] = critical;
 
   if (options_.count_intersections) {
     const auto t1 = std::chrono::steady_clock::now();
@@ -120,7 +139,6 @@ Status StringPullSmoother::smooth(const Problem& problem, const DiscretePlan& ra
     stats["lower_bound_ms"] = ms_since(t2);
   }
   log().debug("pulled {} agents: length {:.1f} -> {:.1f}", query.size(), before, after);
-  return Status::success();
 }
 
 }  // namespace taut::string_pull

@@ -4,6 +4,7 @@
 // Post-Processing Pipeline for Large-Scale Free-Space Multi-Agent Path
 // Planning with PiBT", Sec. 3.2, Algorithm 1). See README.md and
 // string_puller.hpp.
+#include "exact_mode.hpp"
 #include "string_puller.hpp"
 #include "taut/plugin/smoother.hpp"
 
@@ -18,6 +19,11 @@ struct StringPullOptions {
   int region_hops = 1;       // an agent's critical region: cells this close to it
   bool lower_bound = false;  // add the any-angle lower bound to the stats
   bool count_intersections = true;  // add intersections_introduced to the stats
+  // true: exact string pulling (exact_puller.hpp) instead of the paper's rule;
+  // critical regions then only matter to `start = "safety_aware"` and to
+  // `through_critical = false`.
+  bool exact = false;
+  ExactModeOptions exact_options;
 };
 
 class StringPullSmoother : public Smoother {
@@ -33,6 +39,10 @@ class StringPullSmoother : public Smoother {
   const StringPullOptions& options() const { return options_; }
 
  private:
+  // raw_length, length, reduction, and the optional intersections and bound.
+  void add_stats(const Problem& problem, const DiscretePlan& raw, const std::vector<Trajectory>& trajectories,
+                 Stats& stats) const;
+
   StringPullOptions options_;
 };
 

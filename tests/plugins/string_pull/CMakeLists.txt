@@ -18,3 +18,22 @@ if(TARGET benchmark::benchmark)
   set_target_properties(string_pull_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
   add_dependencies(string_pull_bench taut_all_plugins)
 endif()
+
+# The exact mode (exact_puller.hpp) on hand-built plans, and on PiBT-8 plans
+# through the real modules.
+taut_add_test(exact_pull_test
+  SOURCES exact_pull_test.cpp ${TAUT_STRING_PULL_SOURCES}
+  LIBRARIES taut_test_support)
+target_include_directories(exact_pull_test PRIVATE ${PROJECT_SOURCE_DIR}/plugins/string_pull)
+taut_add_test(exact_pull_plan_test SOURCES exact_pull_plan_test.cpp LIBRARIES taut_test_support)
+
+# configs/exact_smooth.toml has no resolver: its plans, checked by the
+# independent Python checker, must be collision-free as they come.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(_exact_out ${CMAKE_CURRENT_BINARY_DIR}/exact_smooth_warehouse.json)
+  add_test(NAME IndependentCheck.exact_smooth
+           COMMAND sh -c "'${PROJECT_BINARY_DIR}/bin/taut' plan --config configs/exact_smooth.toml --map maps/warehouse-20-40-10-2-1.map --scen maps/warehouse-20-40-10-2-1-random-3.scen --agents 150 --radius 0.45 -q --out '${_exact_out}' && '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${_exact_out}' maps/warehouse-20-40-10-2-1.map --require-goals"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(IndependentCheck.exact_smooth PROPERTIES TIMEOUT 600)
+endif()

@@ -9,6 +9,12 @@
 //                            any-angle lower bound, intersections introduced
 //                            (exact, continuous time), critical waypoints
 //   BM_SmoothOverPibt/N      both stages in one iteration: smooth_ms / pibt_ms
+//   BM_Exact/N/map/mode      exact mode (exact_puller.hpp) on map 0: Berlin_1_256
+//                            random-20, 1: warehouse-20-40-10-2-1 random-3; mode 3:
+//                            exact from the raw plan, 4: exact from the safety-aware
+//                            pull, 1: the paper's safety-aware pull for comparison.
+//                            Counters as above plus passes, shortcuts tried/accepted,
+//                            smooth_over_pibt (against one PiBT-8 run on that instance)
 //
 // Run from anywhere:
 //   build/bench/string_pull_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
@@ -41,24 +47,27 @@ struct World {
   taut::Scenario scenario;
   std::string error;
 
-  World() {
+  World(const std::string& map, const std::string& scen) {
     const std::string dir = TAUT_PLUGIN_DIR;
     for (const char* m : {"/taut_pibt8.so", "/taut_string_pull.so"})
       if (!registry.load(dir + m)) error += std::string(m + 1) + " could not be loaded; ";
-    grid = taut::read_movingai_map(std::string(TAUT_SOURCE_DIR) + "/maps/Berlin_1_256.map");
-    scenario = taut::read_scenario(std::string(TAUT_SOURCE_DIR) + "/maps/Berlin_1_256-random-20.scen");
+    grid = taut::read_movingai_map(std::string(TAUT_SOURCE_DIR) + "/maps/" + map);
+    scenario = taut::read_scenario(std::string(TAUT_SOURCE_DIR) + "/maps/" + scen);
   }
 };
 
-World& world() {
-  static World w;
-  return w;
+// 0: Berlin_1_256 random-20, 1: warehouse-20-40-10-2-1 random-3.
+World& world(int map = 0) {
+  static World berlin("Berlin_1_256.map", "Berlin_1_256-random-20.scen");
+  static World warehouse("warehouse-20-40-10-2-1.map", "warehouse-20-40-10-2-1-random-3.scen");
+  return map == 0 ? berlin : warehouse;
 }
 
 struct Instance {
   taut::Query query;
   taut::DiscretePlan raw;
   double lower_bound = 0.0;
+  double pibt_ms = 0.0;  // one fresh PiBT-8 run, distance tables included
   bool ok = false;
 };
 
@@ -68,25 +77,30 @@ std::shared_ptr<taut::ConfigurationGenerator> make_pibt() {
   return g;
 }
 
+// Modes: 0 plain, 1 safety-aware (first failure), 2 safety-aware (farthest),
+// 3 exact from the raw plan, 4 exact from the safety-aware pull.
 std::shared_ptr<taut::Smoother> make_smoother(int mode, bool stats) {
   auto s = world().registry.create<taut::Smoother>("string_pull");
   std::string toml = std::string("critical_regions = ") + (mode != 0 ? "true" : "false") + "\n";
   toml += std::string("pull = ") + (mode == 2 ? "\"farthest\"" : "\"first_failure\"") + "\n";
+  if (mode >= 3) toml += std::string("exact = true\nstart = ") + (mode == 3 ? "\"raw\"" : "\"safety_aware\"") + "\n";
   toml += std::string("count_intersections = ") + (stats ? "true" : "false") + "\n";
   (void)s->configure(taut::Params::from_toml(toml));
   return s;
 }
 
-// The PiBT-8 plan for the first n agents, planned once.
-const Instance& instance(int n) {
-  static std::map<int, Instance> cache;
-  auto it = cache.find(n);
+// The PiBT-8 plan for the first n agents of a map's scenario, planned once.
+const Instance& instance(int n, int map = 0) {
+  static std::map<std::pair<int, int>, Instance> cache;
+  auto it = cache.find({n, map});
   if (it != cache.end()) return it->second;
-  Instance& in = cache[n];
-  World& w = world();
+  Instance& in = cache[{n, map}];
+  World& w = world(map);
   in.query = taut::query_from_scenario(w.grid, w.scenario, n, kRadius);
   taut::Stats stats;
+  const auto t0 = Clock::now();
   const taut::Status st = make_pibt()->generate({w.grid, in.query}, in.raw, taut::Deadline::never(), stats);
+  in.pibt_ms = ms_since(t0);
   in.ok = st.ok() && in.raw.reached_goals;
   in.lower_bound = taut::AnyAngleBound(w.grid).sum(in.query);
   return in;
@@ -162,6 +176,40 @@ void BM_SmoothOverPibt(benchmark::State& state) {
   state.counters["smooth_over_pibt"] = pibt_ms > 0.0 ? smooth_ms / pibt_ms : 0.0;
 }
 
+void BM_Exact(benchmark::State& state) {
+  if (!ready(state)) return;
+  const int map = int(state.range(1)), mode = int(state.range(2));
+  const Instance& in = instance(int(state.range(0)), map);
+  if (!in.ok) {
+    state.SkipWithError("PiBT-8 did not reach every goal");
+    return;
+  }
+  const taut::Grid& g = world(map).grid;
+  auto smoother = make_smoother(mode, false);
+  taut::Stats stats;
+  double ms = 0.0;
+  for (auto _ : state) {
+    auto trajectories = taut::to_trajectories(g, in.raw);
+    stats.clear();
+    const auto t0 = Clock::now();
+    benchmark::DoNotOptimize(smoother->smooth({g, in.query}, in.raw, trajectories, stats, taut::Deadline::never()));
+    ms += ms_since(t0);
+  }
+  auto trajectories = taut::to_trajectories(g, in.raw);
+  taut::Stats q;
+  (void)make_smoother(mode, true)->smooth({g, in.query}, in.raw, trajectories, q, taut::Deadline::never());
+  state.counters["len_over_lb"] = q["length"] / in.lower_bound;
+  state.counters["raw_over_lb"] = q["raw_length"] / in.lower_bound;
+  state.counters["intersections"] = q["intersections_introduced"];
+  state.counters["smooth_over_pibt"] = ms / double(state.iterations()) / in.pibt_ms;
+  state.counters["pibt_ms"] = in.pibt_ms;
+  if (mode >= 3) {
+    state.counters["passes"] = q["passes"];
+    state.counters["tried"] = q["shortcuts_tried"];
+    state.counters["accepted"] = q["shortcuts_accepted"];
+  }
+}
+
 void BM_LowerBound(benchmark::State& state) {
   if (!ready(state)) return;
   World& w = world();
@@ -177,6 +225,16 @@ BENCHMARK(BM_StringPull)
     ->ArgNames({"agents", "mode"})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SmoothOverPibt)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Exact)
+    ->ArgsProduct({{100, 500, 1000}, {0}, {1, 3, 4}})
+    ->ArgNames({"agents", "map", "mode"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(BM_Exact)
+    ->ArgsProduct({{100, 300}, {1}, {1, 3, 4}})
+    ->ArgNames({"agents", "map", "mode"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK(BM_LowerBound)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 BENCHMARK_MAIN();

@@ -1,0 +1,87 @@
+#pragma once
+// Exact string pulling: shortcutting that keeps a collision-free set of
+// trajectories collision-free. It follows the shortcut loop of the string
+// puller of Chakravarty et al. ("A Scalable Post-Processing Pipeline for
+// Large-Scale Free-Space Multi-Agent Path Planning with PiBT", Algorithm 1),
+// with the paper's prohibition near other agents (critical waypoints and
+// regions) replaced by the exact test it approximates (DESIGN.md 2.10):
+//
+// A candidate shortcut of agent i replaces its waypoints a..b by the straight
+// segment w[a] -> w[b] (a timing from stretch_timing.hpp; the ends keep their
+// positions and times). It is accepted only if the swept disk clears the
+// obstacles and, by the exact continuous-time test, meets no other agent's
+// *current* trajectory over [t_a, t_b] (neighbour_check.hpp). Starting from a
+// collision-free set, every accepted change keeps the set collision-free.
+//
+// Passes: agents in order (most to gain first, by default), each swept once
+// from its start: from waypoint a the shortcut is extended to a + 2, a + 3, ...
+// while it can still be had (a few refusals in a row are tolerated, obstacles
+// stop it), the farthest accepted one is taken, and the sweep continues from
+// its end. Passes repeat while something shortens, within the budgets.
+// Starts, goals and the arrival time at the goal (the last waypoint) never
+// change.
+#include <cstdint>
+#include <vector>
+
+#include "neighbour_check.hpp"
+#include "stretch_timing.hpp"
+#include "taut/core/deadline.hpp"
+#include "taut/core/grid.hpp"
+
+namespace taut::string_pull {
+
+enum class PassOrder { Gain, Index };
+
+struct ExactPullOptions {
+  int max_passes = 6;
+  std::int64_t max_candidates = 0;  // shortcuts tried in all, 0: no limit (deterministic budget)
+  double time_budget = 0.0;         // seconds, 0: none (beside the deadline)
+  double min_pass_gain = 1e-4;      // stop when a pass shortens the total by less (relative)
+  bool retime = true;               // also try Uniform, Early and Late timings
+  double retime_speed = 1.0;        // speed of the Early and Late timings
+  int lookahead = 3;                // refusals in a row before a sweep stops extending
+  PassOrder order = PassOrder::Gain;
+  std::uint64_t seed = 0;           // breaks ties in the order
+  bool debug_check = false;         // re-validate every change against all agents (brute force)
+};
+
+struct ExactPullReport {
+  int passes = 0;
+  std::int64_t tried = 0;     // shortcuts tested against the neighbours
+  std::int64_t accepted = 0;  // shortcuts taken
+  std::int64_t pairs_tested = 0;
+  bool budget_hit = false;    // a budget (candidates, time, deadline) ended the passes
+  bool debug_failed = false;  // the brute-force check found a contact (a bug)
+};
+
+class ExactPuller {
+ public:
+  // `frozen[i]`: times of agent i's waypoints that must stay (sorted; empty
+  // for none). All references must outlive this; `trajectories` is changed in
+  // place and must be collision-free on entry.
+  ExactPuller(const Grid& grid, std::vector<Trajectory>& trajectories, const std::vector<double>& radii,
+              const std::vector<std::vector<double>>& frozen, const ExactPullOptions& options, double t0);
+
+  ExactPullReport run(const Deadline& deadline);
+
+ private:
+  // One sweep of agent i; returns the length it saved.
+  double sweep(int agent, const Deadline& deadline);
+  // The accepted stretch a..b of agent's waypoints w, or empty.
+  std::vector<Waypoint> try_shortcut(int agent, const std::vector<Waypoint>& w, int a, int b);
+  bool frozen_inside(int agent, double from, double to) const;
+  bool out_of_budget(const Deadline& deadline);
+  std::vector<int> pass_order() const;
+  bool brute_force_ok(int agent) const;
+
+  const Grid& grid_;
+  std::vector<Trajectory>& trajectories_;
+  const std::vector<double>& radii_;
+  const std::vector<std::vector<double>>& frozen_;
+  ExactPullOptions options_;
+  NeighbourCheck check_;
+  ExactPullReport report_;
+  Deadline budget_;
+};
+
+}  // namespace taut::string_pull

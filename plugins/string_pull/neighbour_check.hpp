@@ -1,0 +1,51 @@
+#pragma once
+// The exact test behind the exact string puller (exact_puller.hpp): is a
+// candidate stretch of one agent's trajectory clear of every other agent's
+// current trajectory over the stretch's time span? Contact is the framework's
+// rule (disks closer than r_i + r_j, continuous time, every common linear
+// piece in closed form with taut::piece_contact); nothing is sampled.
+//
+// Candidates come from the framework's spatio-temporal TrajectoryIndex, one
+// query per index window, so a test touches only the agents whose segments
+// come near the part of the stretch in that window, and only over it. The index answers with a superset (stale entries of
+// trajectories that changed since stay in it); each candidate is tested
+// against its current trajectory.
+#include <cstdint>
+#include <vector>
+
+#include "taut/core/trajectory_index.hpp"
+
+namespace taut::string_pull {
+
+// True iff a disk moving along `stretch` (waypoints, t strictly increasing)
+// stays at least R away (less a tolerance half the framework's) from a disk
+// moving along `other` over [from, to] within [stretch.front().t,
+// stretch.back().t]; `other` rests at its ends outside its own span.
+bool stretch_clear(const std::vector<Waypoint>& stretch, const Trajectory& other, double R,
+                   double from = -1e300, double to = 1e300);
+
+class NeighbourCheck {
+ public:
+  // `trajectories` is the live set: the caller changes an agent's trajectory
+  // in place and then calls committed(). It and `radii` must outlive this.
+  NeighbourCheck(const Grid& grid, const std::vector<Trajectory>& trajectories,
+                 const std::vector<double>& radii, double t0);
+
+  // True iff `agent` moving along `stretch` meets no other agent.
+  bool clear(int agent, const std::vector<Waypoint>& stretch);
+
+  // Agent's trajectory changed over [from, to]: enter its new pieces.
+  void committed(int agent, double from, double to) { index_.insert(agent, from, to); }
+
+  std::int64_t pairs_tested() const { return pairs_tested_; }
+
+ private:
+  const std::vector<Trajectory>& trajectories_;
+  const std::vector<double>& radii_;
+  double max_radius_ = 0.0;
+  TrajectoryIndex index_;
+  std::vector<IndexHit> hits_;
+  std::int64_t pairs_tested_ = 0;
+};
+
+}  // namespace taut::string_pull
