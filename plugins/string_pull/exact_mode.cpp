@@ -70,12 +70,17 @@ void read_exact_options(const Params& params, ExactModeOptions& options) {
   p.retime_speed = params.get_double("retime_speed", p.retime_speed);
   if (!(p.retime_speed > 0.0 && p.retime_speed <= kTopSpeed))
     params.fail("retime_speed", "must be in (0, sqrt(2)]");
+  const std::string search = params.get_string("search", p.search == EndSearch::Gallop ? "gallop" : "extend");
+  if (search != "gallop" && search != "extend")
+    params.fail("search", "must be \"gallop\" or \"extend\", not \"" + search + "\"");
+  p.search = search == "gallop" ? EndSearch::Gallop : EndSearch::Extend;
   const std::int64_t look = params.get_int("lookahead", p.lookahead);
   if (look < 0 || look > 1000) params.fail("lookahead", "must be in [0, 1000]");
   p.lookahead = static_cast<int>(look);
   const std::string order = params.get_string("order", p.order == PassOrder::Gain ? "gain" : "index");
   if (order != "gain" && order != "index") params.fail("order", "must be \"gain\" or \"index\", not \"" + order + "\"");
   p.order = order == "gain" ? PassOrder::Gain : PassOrder::Index;
+  p.corner_cuts = params.get_bool("corner_cuts", p.corner_cuts);
   p.debug_check = params.get_bool("debug_check", p.debug_check);
 }
 

@@ -12,6 +12,8 @@ namespace taut::string_pull {
 namespace {
 
 constexpr double kGainEps = 1e-9;
+constexpr double kMinCutPiece = 0.05;  // corners between shorter pieces are left alone
+constexpr double kMinCutGain = 1e-4;   // nor cut for less
 
 std::uint64_t mix(std::uint64_t x) {  // splitmix64 finaliser
   x += 0x9e3779b97f4a7c15ull;
@@ -87,24 +89,52 @@ double ExactPuller::sweep(int agent, const Deadline& deadline) {
   for (int a = 0; a < n;) {
     int best = -1;
     bool changed = false;
-    int refusals = 0;
-    for (int b = a + 2; b <= n; ++b) {
-      if (frozen_inside(agent, w[a].t, w[b].t) || out_of_budget(deadline)) break;
+    // Tests shortcut a -> b; on success it becomes the best so far.
+    auto test = [&](int b) {
       if (stretch_length(w, a, b) - (w[b].pos() - w[a].pos()).norm() <= kGainEps) {
         best = b;  // already straight: nothing to test, nothing to gain
         changed = false;
-        continue;
+        return true;
       }
-      if (!segment_clear(grid_, w[a].pos(), w[b].pos(), r)) break;
+      if (!segment_clear(grid_, w[a].pos(), w[b].pos(), r)) return false;
       std::vector<Waypoint> s = try_shortcut(agent, w, a, b);
-      if (s.empty()) {
-        if (++refusals > options_.lookahead) break;
-        continue;
-      }
-      refusals = 0;
+      if (s.empty()) return false;
       best = b;
       changed = true;
       best_stretch = std::move(s);
+      return true;
+    };
+    // The farthest end the frozen waypoints allow.
+    int limit = a + 1;
+    while (limit < n && !frozen_inside(agent, w[a].t, w[limit + 1].t)) ++limit;
+    if (options_.search == EndSearch::Extend) {
+      int refusals = 0;
+      for (int b = a + 2; b <= limit && !out_of_budget(deadline); ++b) {
+        if (test(b)) {
+          refusals = 0;
+        } else if (!segment_clear(grid_, w[a].pos(), w[b].pos(), r) || ++refusals > options_.lookahead) {
+          break;
+        }
+      }
+    } else {
+      // Galloping: a + 2, a + 3, a + 5, a + 9, ... up to the first failure,
+      // then bisection between the last success and that failure.
+      int ok = a + 1, fail = limit + 1;
+      for (int step = 1; a + 1 + step <= limit && !out_of_budget(deadline); step *= 2) {
+        const int b = a + 1 + step;
+        if (!test(b)) {
+          fail = b;
+          break;
+        }
+        ok = b;
+      }
+      if (fail > limit && ok < limit && !out_of_budget(deadline)) {
+        if (test(limit)) ok = limit; else fail = limit;
+      }
+      while (fail - ok > 1 && !out_of_budget(deadline)) {
+        const int mid = ok + (fail - ok) / 2;
+        (test(mid) ? ok : fail) = mid;
+      }
     }
     if (best < 0 || !changed) {
       const int to = best < 0 ? a + 1 : best;
@@ -117,11 +147,48 @@ double ExactPuller::sweep(int agent, const Deadline& deadline) {
     ++report_.accepted;
     a = best;
   }
+  if (options_.corner_cuts && !out_of_budget(deadline)) saved += cut_corners(agent, out);
   if (saved <= 0.0) return 0.0;
   const double from = w.front().t, to = w.back().t;
   trajectories_[agent].waypoints = std::move(out);
   check_.committed(agent, from, to);
   if (options_.debug_check && !brute_force_ok(agent)) report_.debug_failed = true;
+  return saved;
+}
+
+double ExactPuller::cut_corners(int agent, std::vector<Waypoint>& w) {
+  if (w.size() < 3) return 0.0;
+  const double r = radii_[agent];
+  std::vector<Waypoint> out{w.front()};
+  double saved = 0.0;
+  for (std::size_t k = 1; k + 1 < w.size(); ++k) {
+    const Waypoint& p = out.back();  // the previous corner may have been cut already
+    const Waypoint& c = w[k];
+    const Waypoint& n = w[k + 1];
+    const double l1 = (c.pos() - p.pos()).norm(), l2 = (n.pos() - c.pos()).norm();
+    bool cut = false;
+    if (l1 >= kMinCutPiece && l2 >= kMinCutPiece && !frozen_inside(agent, p.t, n.t)) {
+      for (double f : {0.5, 0.25}) {
+        const double f1 = std::min(f, f * l2 / l1), f2 = std::min(f, f * l1 / l2);  // equal legs
+        const Waypoint a{c.t + f1 * (p.t - c.t), c.x + f1 * (p.x - c.x), c.y + f1 * (p.y - c.y)};
+        const Waypoint b{c.t + f2 * (n.t - c.t), c.x + f2 * (n.x - c.x), c.y + f2 * (n.y - c.y)};
+        const double gain = (a.pos() - c.pos()).norm() + (b.pos() - c.pos()).norm() - (b.pos() - a.pos()).norm();
+        if (gain < kMinCutGain) break;
+        if (!segment_clear(grid_, a.pos(), b.pos(), r)) continue;
+        ++report_.tried;
+        if (!check_.clear(agent, {a, b})) continue;
+        ++report_.accepted;
+        out.push_back(a);
+        out.push_back(b);
+        saved += gain;
+        cut = true;
+        break;
+      }
+    }
+    if (!cut) out.push_back(c);
+  }
+  out.push_back(w.back());
+  w = std::move(out);
   return saved;
 }
 

@@ -14,10 +14,11 @@
 // collision-free set, every accepted change keeps the set collision-free.
 //
 // Passes: agents in order (most to gain first, by default), each swept once
-// from its start: from waypoint a the shortcut is extended to a + 2, a + 3, ...
-// while it can still be had (a few refusals in a row are tolerated, obstacles
-// stop it), the farthest accepted one is taken, and the sweep continues from
-// its end. Passes repeat while something shortens, within the budgets.
+// from its start: from waypoint a the farthest end b the search (EndSearch)
+// finds accepted is taken, and the sweep continues from b. Then each remaining corner is cut (two points on its pieces, at
+// their old times, joined straight) where the exact check passes, so later
+// passes pull between points off the grid. Passes repeat while something
+// shortens, within the budgets.
 // Starts, goals and the arrival time at the goal (the last waypoint) never
 // change.
 #include <cstdint>
@@ -31,17 +32,24 @@
 namespace taut::string_pull {
 
 enum class PassOrder { Gain, Index };
+// How a sweep looks for the end of a shortcut from waypoint a: Extend tries
+// a + 2, a + 3, ... (a few refusals in a row tolerated); Gallop tries a + 2,
+// a + 3, a + 5, a + 9, ... up to the first refusal and bisects back, so a
+// long straight run costs O(log) tests instead of O(length).
+enum class EndSearch { Gallop, Extend };
 
 struct ExactPullOptions {
-  int max_passes = 6;
+  int max_passes = 4;
   std::int64_t max_candidates = 0;  // shortcuts tried in all, 0: no limit (deterministic budget)
   double time_budget = 0.0;         // seconds, 0: none (beside the deadline)
   double min_pass_gain = 1e-4;      // stop when a pass shortens the total by less (relative)
   bool retime = true;               // also try Uniform, Early and Late timings
   double retime_speed = 1.0;        // speed of the Early and Late timings
-  int lookahead = 3;                // refusals in a row before a sweep stops extending
+  EndSearch search = EndSearch::Gallop;
+  int lookahead = 3;                // Extend: refusals in a row before a sweep stops extending
   PassOrder order = PassOrder::Gain;
   std::uint64_t seed = 0;           // breaks ties in the order
+  bool corner_cuts = true;          // after each sweep, cut the remaining corners where possible
   bool debug_check = false;         // re-validate every change against all agents (brute force)
 };
 
@@ -69,6 +77,9 @@ class ExactPuller {
   double sweep(int agent, const Deadline& deadline);
   // The accepted stretch a..b of agent's waypoints w, or empty.
   std::vector<Waypoint> try_shortcut(int agent, const std::vector<Waypoint>& w, int a, int b);
+  // Replaces corners w[k] by two points on its pieces (halfway, else a
+  // quarter of the way) where the cut passes; returns the length saved.
+  double cut_corners(int agent, std::vector<Waypoint>& w);
   bool frozen_inside(int agent, double from, double to) const;
   bool out_of_budget(const Deadline& deadline);
   std::vector<int> pass_order() const;

@@ -7,6 +7,10 @@ namespace taut::string_pull {
 
 namespace {
 
+// Finer than SIPP's default: a check asks about a thin strip over a short time.
+constexpr int kBucketCells = 4;
+constexpr double kWindow = 2.0;
+
 Vec2 lerp(const Waypoint& a, const Waypoint& b, double t) {
   return a.pos() + ((t - a.t) / (b.t - a.t)) * (b.pos() - a.pos());
 }
@@ -58,7 +62,7 @@ bool stretch_clear(const std::vector<Waypoint>& stretch, const Trajectory& other
 
 NeighbourCheck::NeighbourCheck(const Grid& grid, const std::vector<Trajectory>& trajectories,
                                const std::vector<double>& radii, double t0)
-    : trajectories_(trajectories), radii_(radii), index_(grid, trajectories, t0) {
+    : trajectories_(trajectories), radii_(radii), index_(grid, trajectories, t0, kBucketCells, kWindow) {
   for (double r : radii) max_radius_ = std::max(max_radius_, r);
 }
 

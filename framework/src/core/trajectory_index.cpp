@@ -6,10 +6,8 @@
 namespace taut {
 
 namespace {
-// Window numbers of the resting entries; kept apart from the unit windows.
-constexpr std::int32_t kRestBefore = 0x7ffffffe;
-constexpr std::int32_t kRestAfter = 0x7fffffff;
 constexpr std::int32_t kMaxWindow = 0x3fffffff;
+constexpr std::size_t kMaxCells = std::size_t{1} << 22;  // lists stored at most
 }  // namespace
 
 TrajectoryIndex::TrajectoryIndex(const Grid& grid, const std::vector<Trajectory>& trajectories,
@@ -18,18 +16,16 @@ TrajectoryIndex::TrajectoryIndex(const Grid& grid, const std::vector<Trajectory>
       t0_(t0),
       bucket_(std::max(1, bucket_cells)),
       window_(window > 0.0 ? window : 1.0) {
-  nbx_ = (grid.width() + bucket_ - 1) / bucket_;
-  nby_ = (grid.height() + bucket_ - 1) / bucket_;
-  for (int i = 0; i < static_cast<int>(trajectories.size()); ++i) {
-    const auto& w = trajectories[i].waypoints;
-    if (w.empty()) continue;
-    max_window_ = std::max(max_window_, window_of(w.back().t));
-    add_rest(i, w.front().pos(), kRestBefore, base_);
-    add_rest(i, w.back().pos(), kRestAfter, base_);
-    for (std::size_t k = 0; k + 1 < w.size(); ++k) add_piece(i, w[k], w[k + 1], base_);
-  }
-  std::sort(base_.begin(), base_.end());
-  base_.erase(std::unique(base_.begin(), base_.end()), base_.end());
+  nbx_ = std::max(1, (grid.width() + bucket_ - 1) / bucket_);
+  nby_ = std::max(1, (grid.height() + bucket_ - 1) / bucket_);
+  const std::size_t buckets = static_cast<std::size_t>(nbx_) * nby_;
+  window_cap_ = static_cast<std::int32_t>(std::max<std::size_t>(1, kMaxCells / buckets) - 1);
+  rest_before_.resize(buckets);
+  rest_after_.resize(buckets);
+  for (const Trajectory& t : trajectories)
+    if (!t.empty()) max_window_ = std::max(max_window_, window_of(t.waypoints.back().t));
+  cells_.resize(static_cast<std::size_t>(std::min(max_window_, window_cap_) + 1) * buckets);
+  for (int i = 0; i < static_cast<int>(trajectories.size()); ++i) insert(i, -INFINITY, INFINITY);
 }
 
 int TrajectoryIndex::bx(double x) const {
@@ -44,13 +40,23 @@ std::int32_t TrajectoryIndex::window_of(double t) const {
   return static_cast<std::int32_t>(std::min(w, static_cast<double>(kMaxWindow)));
 }
 
-void TrajectoryIndex::add_rest(int agent, const Vec2& p, std::int32_t which,
-                               std::vector<std::pair<Key, int>>& out) const {
-  out.emplace_back(key(by(p.y()) * nbx_ + bx(p.x()), which), agent);
+std::vector<int>& TrajectoryIndex::cell(int b, std::int32_t w) {
+  const std::size_t buckets = rest_before_.size();
+  const std::size_t need = static_cast<std::size_t>(std::min(w, window_cap_) + 1) * buckets;
+  if (cells_.size() < need) cells_.resize(need);
+  return cells_[static_cast<std::size_t>(std::min(w, window_cap_)) * buckets + b];
 }
 
-void TrajectoryIndex::add_piece(int agent, const Waypoint& p, const Waypoint& q,
-                                std::vector<std::pair<Key, int>>& out) const {
+const std::vector<int>* TrajectoryIndex::find_cell(int b, std::int32_t w) const {
+  const std::size_t k = static_cast<std::size_t>(std::min(w, window_cap_)) * rest_before_.size() + b;
+  return k < cells_.size() ? &cells_[k] : nullptr;
+}
+
+void TrajectoryIndex::add(std::vector<int>& list, int agent) {
+  if (std::find(list.begin(), list.end(), agent) == list.end()) list.push_back(agent);
+}
+
+void TrajectoryIndex::add_piece(int agent, const Waypoint& p, const Waypoint& q) {
   const std::int32_t w0 = window_of(p.t), w1 = window_of(q.t);
   for (std::int32_t w = w0; w <= w1; ++w) {
     // The part of the piece inside window w.
@@ -61,28 +67,19 @@ void TrajectoryIndex::add_piece(int agent, const Waypoint& p, const Waypoint& q,
     const int x0 = bx(std::min(a.x(), b.x())), x1 = bx(std::max(a.x(), b.x()));
     const int y0 = by(std::min(a.y(), b.y())), y1 = by(std::max(a.y(), b.y()));
     for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) out.emplace_back(key(y * nbx_ + x, w), agent);
+      for (int x = x0; x <= x1; ++x) add(cell(y * nbx_ + x, w), agent);
+    if (w >= window_cap_) break;  // later windows share the last list
   }
 }
 
 void TrajectoryIndex::insert(int agent, double from, double to) {
   const auto& w = trajectories_[agent].waypoints;
-  std::vector<std::pair<Key, int>> fresh;
+  if (w.empty()) return;
   for (std::size_t k = 0; k + 1 < w.size(); ++k)
-    if (w[k + 1].t >= from && w[k].t <= to) add_piece(agent, w[k], w[k + 1], fresh);
-  if (!w.empty()) {
-    max_window_ = std::max(max_window_, window_of(w.back().t));
-    add_rest(agent, w.back().pos(), kRestAfter, fresh);
-    add_rest(agent, w.front().pos(), kRestBefore, fresh);
-  }
-  std::sort(fresh.begin(), fresh.end());
-  fresh.erase(std::unique(fresh.begin(), fresh.end()), fresh.end());
-  for (const auto& [k, a] : fresh) {
-    if (std::binary_search(base_.begin(), base_.end(), std::pair<Key, int>{k, a})) continue;
-    bool known = false;
-    for (auto [it, end] = added_.equal_range(k); it != end && !known; ++it) known = it->second == a;
-    if (!known) added_.emplace(k, a);
-  }
+    if (w[k + 1].t >= from && w[k].t <= to) add_piece(agent, w[k], w[k + 1]);
+  max_window_ = std::max(max_window_, window_of(w.back().t));
+  add(rest_after_[by(w.back().y) * nbx_ + bx(w.back().x)], agent);
+  add(rest_before_[by(w.front().y) * nbx_ + bx(w.front().x)], agent);
 }
 
 void TrajectoryIndex::query(const Vec2& lo, const Vec2& hi, double margin, double from, double to,
@@ -92,32 +89,27 @@ void TrajectoryIndex::query(const Vec2& lo, const Vec2& hi, double margin, doubl
   const int y0 = by(lo.y() - margin), y1 = by(hi.y() + margin);
   const std::int32_t w0 = window_of(from);
   const std::int32_t w1 = std::min(window_of(std::min(to, window_start(kMaxWindow))), max_window_);
-  auto scan = [&](Key k0, Key k1) {
-    auto it = std::lower_bound(base_.begin(), base_.end(), std::pair<Key, int>{k0, -1});
-    for (; it != base_.end() && it->first <= k1; ++it)
-      out.push_back({it->second, static_cast<std::int32_t>(it->first & 0xffffffffu)});
-    for (auto jt = added_.lower_bound(k0); jt != added_.end() && jt->first <= k1; ++jt)
-      out.push_back({jt->second, static_cast<std::int32_t>(jt->first & 0xffffffffu)});
-  };
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       const int b = y * nbx_ + x;
-      if (w0 <= w1) scan(key(b, w0), key(b, w1));
-      scan(key(b, kRestBefore), key(b, kRestAfter));
+      for (std::int32_t w = w0; w <= w1; ++w) {
+        const std::vector<int>* c = find_cell(b, w);
+        if (c == nullptr) continue;
+        if (w < window_cap_) {
+          for (int a : *c) out.push_back({a, w});
+          continue;
+        }
+        // The shared last list: its agents may be in any window from here on.
+        for (int a : *c)
+          for (std::int32_t v = w; v <= w1; ++v) out.push_back({a, v});
+        break;
+      }
+      // Resting entries only where the rest overlaps [from, to].
+      for (int a : rest_before_[b])
+        if (from <= trajectories_[a].start_time()) out.push_back({a, IndexHit::kBefore});
+      for (int a : rest_after_[b])
+        if (to >= trajectories_[a].end_time()) out.push_back({a, IndexHit::kAfter});
     }
-  // Keep resting entries only where the rest overlaps [from, to].
-  std::erase_if(out, [&](IndexHit& h) {
-    const Trajectory& tr = trajectories_[h.agent];
-    if (h.window == kRestBefore) {
-      h.window = IndexHit::kBefore;
-      return !(from <= tr.start_time());
-    }
-    if (h.window == kRestAfter) {
-      h.window = IndexHit::kAfter;
-      return !(to >= tr.end_time());
-    }
-    return false;
-  });
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }

@@ -121,7 +121,8 @@ TEST(ExactPullPlan, EveryStartAndAblationStaysCollisionFree) {
   const Case c = make_case(25, 14, 24, 7, 8, 0.35, 0.35);
   ASSERT_TRUE(c.raw.reached_goals);
   for (const char* extra : {"start = \"safety_aware\"", "start = \"input\"", "retime = false",
-                            "through_critical = false", "order = \"index\"", "lookahead = 0\nmax_passes = 1"}) {
+                            "through_critical = false", "order = \"index\"", "search = \"extend\"\nlookahead = 0\nmax_passes = 1",
+                            "corner_cuts = false"}) {
     const Result r = run_exact(c, extra);
     expect_valid_and_faithful(c, r, extra);
   }

@@ -188,7 +188,7 @@ TEST(ExactPull, ConfigureReadsTheExactKeysAndRejectsBadValues) {
   StringPullSmoother s;
   ASSERT_TRUE(s.configure(taut::Params::from_toml(
                               "exact = true\nstart = \"safety_aware\"\nmax_passes = 2\nretime = false\n"
-                              "order = \"index\"\nthrough_critical = false\nmax_candidates = 100\n"))
+                              "order = \"index\"\nthrough_critical = false\nmax_candidates = 100\nsearch = \"extend\"\n"))
                   .ok());
   EXPECT_TRUE(s.options().exact);
   EXPECT_EQ(s.options().exact_options.start, taut::string_pull::ExactStart::SafetyAware);
@@ -196,9 +196,11 @@ TEST(ExactPull, ConfigureReadsTheExactKeysAndRejectsBadValues) {
   EXPECT_FALSE(s.options().exact_options.pull.retime);
   EXPECT_FALSE(s.options().exact_options.through_critical);
   EXPECT_EQ(s.options().exact_options.pull.max_candidates, 100);
+  EXPECT_EQ(s.options().exact_options.pull.search, taut::string_pull::EndSearch::Extend);
   for (const char* bad : {"exact = true\nstart = \"best\"\n", "exact = true\nmax_passes = 0\n",
                           "exact = true\norder = \"random\"\n", "exact = true\nretime_speed = 2.0\n",
-                          "exact = true\nmax_candidates = -1\n"}) {
+                          "exact = true\nmax_candidates = -1\n",
+                          "exact = true\nsearch = \"binary\"\n"}) {
     StringPullSmoother t;
     EXPECT_THROW((void)t.configure(taut::Params::from_toml(bad)), taut::Error) << bad;
   }

@@ -8,11 +8,14 @@
 // rest at their first waypoint before it and at their last forever after: those
 // resting places are entered once, without a window.
 //
+// Storage is dense: one small agent list per (bucket, window), so a query
+// reads its buckets' lists directly. Windows after the 2^22 / buckets-th are
+// folded into the last one (still a superset).
+//
 // The index answers with a superset: when a trajectory changes, its new pieces
 // are added (insert()) and its old entries stay. Callers test each candidate
 // against the agent's current trajectory, so stale entries cost time only.
 #include <cstdint>
-#include <map>
 #include <vector>
 
 #include "taut/core/export.hpp"
@@ -55,24 +58,25 @@ class TAUT_API TrajectoryIndex {
   double window_length() const { return window_; }
 
  private:
-  using Key = std::uint64_t;
-  Key key(int bucket, std::int32_t window) const {
-    return (static_cast<Key>(bucket) << 32) | static_cast<std::uint32_t>(window);
-  }
   int bx(double x) const;
   int by(double y) const;
   std::int32_t window_of(double t) const;
-  void add_piece(int agent, const Waypoint& p, const Waypoint& q, std::vector<std::pair<Key, int>>& out) const;
-  void add_rest(int agent, const Vec2& p, std::int32_t which, std::vector<std::pair<Key, int>>& out) const;
+  // The window's list of bucket b (windows past the cap share the last list).
+  std::vector<int>& cell(int b, std::int32_t w);
+  const std::vector<int>* find_cell(int b, std::int32_t w) const;
+  void add_piece(int agent, const Waypoint& p, const Waypoint& q);
+  static void add(std::vector<int>& list, int agent);
 
   const std::vector<Trajectory>& trajectories_;
   double t0_;
   int bucket_;
   double window_;
   int nbx_, nby_;
-  std::int32_t max_window_ = 0;
-  std::vector<std::pair<Key, int>> base_;  // sorted
-  std::multimap<Key, int> added_;
+  std::int32_t max_window_ = 0;   // the last window any trajectory reaches
+  std::int32_t window_cap_ = 0;   // windows stored: [0, window_cap_]
+  std::vector<std::vector<int>> cells_;        // [window * buckets + bucket]
+  std::vector<std::vector<int>> rest_before_;  // [bucket]: agents resting there before they start
+  std::vector<std::vector<int>> rest_after_;   // [bucket]: after they end
 };
 
 }  // namespace taut
