@@ -6,3 +6,4 @@ target_link_libraries(taut_cli PRIVATE taut CLI11::CLI11 nlohmann_json::nlohmann
 target_compile_options(taut_cli PRIVATE -Wall -Wextra)
 add_dependencies(taut_cli taut_all_plugins)
 target_compile_definitions(taut_cli PRIVATE TAUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_subdirectory(render)

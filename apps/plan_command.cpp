@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "config_locator.hpp"
+#include "render/mapf_vis_file.hpp"
 #include "taut/io/instance.hpp"
 #include "taut/io/movingai.hpp"
 #include "taut/io/plan_file.hpp"
@@ -17,6 +18,7 @@ namespace {
 
 struct PlanOptions {
   std::string map, scen, config, out;
+  std::string format = "json";
   int agents = 0;
   int random = 0;
   std::optional<double> radius;
@@ -79,7 +81,8 @@ int run_plan(const PlanOptions& o) {
   q.seed = o.seed;
   const PipelineResult r = pipeline.run(grid, q, deadline);
   const bool plan_usable = r.status.ok() || r.status.code == Code::NoSolution;
-  if (plan_usable && !o.out.empty()) write_plan_file(to_plan_file(grid, q, r), o.out);
+  if (plan_usable && !o.out.empty() && o.format == "mapf-vis") render::write_mapf_vis_file(grid, r.raw, o.out);
+  else if (plan_usable && !o.out.empty()) write_plan_file(to_plan_file(grid, q, r), o.out);
   if (plan_usable && !o.quiet) std::cout << summary(q, r) << '\n';
   if (!r.status.ok()) return report_error(static_cast<int>(r.status.code), r.status.describe());
   return 0;
@@ -99,6 +102,8 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", o->seed, "seed for --random and the planners' tie-breaking (default 0)");
   cmd->add_option("--time-limit", o->time_limit, "seconds for the whole run (default: the pipeline's)");
   cmd->add_option("--out", o->out, "write the plan file (JSON) here");
+  cmd->add_option("--format", o->format, "json (default) or mapf-vis: the raw grid plan as t:(x,y),... lines")
+      ->check(CLI::IsMember({"json", "mapf-vis"}));
   cmd->add_flag("--quiet,-q", o->quiet, "print nothing on success");
   cmd->callback([o, &exit_code] { exit_code = run_plan(*o); });
 }

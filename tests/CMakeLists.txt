@@ -36,9 +36,9 @@ foreach(src IN LISTS _unit_tests)
   taut_add_test(unit_${stem} SOURCES ${src} LIBRARIES taut_test_support)
 endforeach()
 
-# tests/plugins/<plugin>/ and tests/integration/ bring their own CMakeLists.txt.
+# tests/plugins/<plugin>/, tests/integration/ and tests/render/ bring their own CMakeLists.txt.
 file(GLOB _test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*
-     ${CMAKE_CURRENT_SOURCE_DIR}/integration)
+     ${CMAKE_CURRENT_SOURCE_DIR}/integration ${CMAKE_CURRENT_SOURCE_DIR}/render)
 list(SORT _test_dirs)
 foreach(dir IN LISTS _test_dirs)
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)

@@ -1,0 +1,155 @@
+// Loading a plan for drawing (see render_input.hpp).
+#include "render/render_input.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <unordered_map>
+
+#include "render/mapf_vis_file.hpp"
+#include "taut/core/status.hpp"
+#include "taut/core/validator.hpp"
+#include "taut/io/movingai.hpp"
+
+namespace taut::render {
+
+namespace {
+
+using Json = nlohmann::json;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+double number_or(const Json& o, std::initializer_list<const char*> keys, double fallback) {
+  for (const char* k : keys)
+    if (auto it = o.find(k); it != o.end() && it->is_number()) return it->get<double>();
+  return fallback;
+}
+
+// Appends the entries of one list; `where` names it in messages.
+void read_list(const Json& list, const std::string& where, const std::unordered_map<int, int>& index_of,
+               std::vector<ConflictMark>& out) {
+  if (!list.is_array()) throw Error(Code::InputError, where + ": expected an array");
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const Json& e = list[k];
+    const std::string at = where + "[" + std::to_string(k) + "]";
+    std::vector<int> ids;
+    if (!e.is_object()) throw Error(Code::InputError, at + ": expected an object");
+    if (auto it = e.find("agents"); it != e.end() && it->is_array()) {
+      for (const Json& id : *it)
+        if (id.is_number_integer()) ids.push_back(id.get<int>());
+    } else if (auto one = e.find("agent"); one != e.end() && one->is_number_integer()) {
+      ids.push_back(one->get<int>());
+    }
+    if (ids.empty() || ids.size() > 2) throw Error(Code::InputError, at + ": expected \"agents\": [id, id]");
+    ConflictMark m;
+    for (std::size_t j = 0; j < ids.size(); ++j) {
+      auto found = index_of.find(ids[j]);
+      if (found == index_of.end())
+        throw Error(Code::InputError, at + ": no agent with id " + std::to_string(ids[j]));
+      (j == 0 ? m.a : m.b) = found->second;
+    }
+    m.time = number_or(e, {"first_contact", "time", "t"}, 0.0);
+    m.deepest = number_or(e, {"min_time", "deepest_time"}, m.time);
+    m.depth = std::abs(number_or(e, {"depth", "min_clearance", "clearance"}, 0.0));
+    out.push_back(m);
+  }
+}
+
+}  // namespace
+
+std::optional<std::vector<ConflictMark>> conflicts_listed_in(const std::string& plan_path,
+                                                             const PlanFile& plan) {
+  const std::string text = slurp(plan_path);
+  if (text.find("\"conflicts\"") == std::string::npos) return std::nullopt;
+  // Keep everything but the agents (already read by the plan reader).
+  const auto skip_agents = [](int depth, Json::parse_event_t event, Json& parsed) {
+    return !(event == Json::parse_event_t::key && depth == 1 && parsed == "agents");
+  };
+  const Json j = Json::parse(text, skip_agents, /*allow_exceptions=*/false);
+  if (!j.is_object()) return std::nullopt;
+  std::unordered_map<int, int> index_of;
+  for (std::size_t i = 0; i < plan.agents.size(); ++i) index_of[plan.agents[i].id] = static_cast<int>(i);
+  std::vector<ConflictMark> out;
+  bool found = false;
+  for (const Json* scope : {&j, j.contains("stats") ? &j["stats"] : nullptr}) {
+    if (scope == nullptr || !scope->is_object()) continue;
+    const std::string prefix = scope == &j ? plan_path + ": " : plan_path + ": stats.";
+    for (const char* key : {"conflicts", "obstacle_hits", "obstacles"}) {
+      auto it = scope->find(key);
+      if (it == scope->end()) continue;
+      found = true;
+      read_list(*it, prefix + key, index_of, out);
+    }
+  }
+  if (!found) return std::nullopt;
+  std::sort(out.begin(), out.end(), [](const ConflictMark& x, const ConflictMark& y) { return x.time < y.time; });
+  return out;
+}
+
+std::vector<ConflictMark> validate_conflicts(const Grid& grid, const PlanFile& plan) {
+  std::vector<double> radii;
+  radii.reserve(plan.agents.size());
+  for (const Agent& a : plan.agents) radii.push_back(a.radius);
+  const ValidationReport v = validate(grid, plan.trajectories, radii);
+  std::vector<ConflictMark> out;
+  for (const PairConflict& c : v.conflicts)
+    out.push_back({c.a, c.b, c.first_contact, c.min_time, -c.min_clearance});
+  for (const ObstacleViolation& h : v.obstacles) out.push_back({h.agent, -1, h.time, h.time, -h.clearance});
+  std::sort(out.begin(), out.end(), [](const ConflictMark& x, const ConflictMark& y) { return x.time < y.time; });
+  return out;
+}
+
+namespace {
+
+std::vector<std::vector<Cell>> read_raw(const std::string& path, const RenderInput& in) {
+  std::vector<std::vector<Cell>> raw;
+  const bool json = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+  if (json) {
+    const PlanFile p = read_plan_file(path);
+    for (const Trajectory& t : p.trajectories) {
+      std::vector<Cell> cells;
+      for (const Waypoint& w : t.waypoints)
+        cells.push_back({static_cast<int>(std::lround(w.x)), static_cast<int>(std::lround(w.y))});
+      raw.push_back(std::move(cells));
+    }
+  } else {
+    raw = read_mapf_vis_file(path);
+  }
+  if (raw.size() != in.plan.agents.size())
+    throw Error(Code::InputError, path + ": raw plan has " + std::to_string(raw.size()) + " agents, " +
+                                      "the plan has " + std::to_string(in.plan.agents.size()));
+  for (std::size_t i = 0; i < raw.size(); ++i)
+    for (const Cell& c : raw[i])
+      if (!in.grid.in_bounds(c.x, c.y))
+        throw Error(Code::InputError, path + ": agent " + std::to_string(i) + " at (" + std::to_string(c.x) +
+                                          ", " + std::to_string(c.y) + ") is outside the map");
+  return raw;
+}
+
+}  // namespace
+
+RenderInput load_render_input(const RenderSources& sources) {
+  RenderInput in;
+  in.plan = read_plan_file(sources.plan);
+  in.grid = read_movingai_map(sources.map);
+  if (in.plan.width != in.grid.width() || in.plan.height != in.grid.height())
+    throw Error(Code::InputError, sources.plan + ": plan is for a " + std::to_string(in.plan.width) + "x" +
+                                      std::to_string(in.plan.height) + " map, " + sources.map + " is " +
+                                      std::to_string(in.grid.width()) + "x" + std::to_string(in.grid.height()));
+  if (!sources.raw.empty()) in.raw = read_raw(sources.raw, in);
+  if (auto listed = conflicts_listed_in(sources.plan, in.plan)) {
+    in.conflicts = std::move(*listed);
+    in.conflicts_from_plan = true;
+  } else {
+    in.conflicts = validate_conflicts(in.grid, in.plan);
+  }
+  return in;
+}
+
+}  // namespace taut::render
