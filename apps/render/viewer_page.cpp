@@ -83,6 +83,16 @@ void put(std::string& out, std::int32_t v) {
   out.append(reinterpret_cast<const char*>(b), 4);
 }
 
+// Zigzag LEB128: small magnitudes of either sign take one or two bytes.
+void put_varint(std::string& out, std::int64_t v) {
+  std::uint64_t u = (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
+  while (u >= 0x80) {
+    out += static_cast<char>((u & 0x7f) | 0x80);
+    u >>= 7;
+  }
+  out += static_cast<char>(u);
+}
+
 void replace_once(std::string& text, const std::string& placeholder, const std::string& value) {
   const std::size_t at = text.find(placeholder);
   if (at == std::string::npos) throw Error(Code::InternalError, "viewer template lacks " + placeholder);
@@ -119,10 +129,12 @@ std::string viewer_html(const RenderInput& in, const ViewerOptions& options) {
   }
 
   std::string raw;
-  raw.reserve(4 * (3 * n + 3 * total) + in.grid.size());
+  raw.reserve(12 * n + in.grid.size() + 5 * total);
   for (std::size_t i = 0; i < n; ++i) put(raw, static_cast<std::int32_t>(kept[i].size()));
   for (std::size_t i = 0; i < n; ++i) put(raw, plan.agents[i].id);
   for (std::size_t i = 0; i < n; ++i) put(raw, quantise(plan.agents[i].radius, kPositionQuantum));
+  for (int y = 0; y < in.grid.height(); ++y)
+    for (int x = 0; x < in.grid.width(); ++x) raw += static_cast<char>(in.grid.blocked(x, y) ? 1 : 0);
   for (int field = 0; field < 3; ++field)
     for (std::size_t i = 0; i < n; ++i) {
       std::int32_t prev = 0;
@@ -130,12 +142,10 @@ std::string viewer_html(const RenderInput& in, const ViewerOptions& options) {
         const std::int32_t q = field == 0   ? quantise(w.t - from, kTimeQuantum)
                                : field == 1 ? quantise(w.x, kPositionQuantum)
                                             : quantise(w.y, kPositionQuantum);
-        put(raw, q - prev);
+        put_varint(raw, static_cast<std::int64_t>(q) - prev);
         prev = q;
       }
     }
-  for (int y = 0; y < in.grid.height(); ++y)
-    for (int x = 0; x < in.grid.width(); ++x) raw += static_cast<char>(in.grid.blocked(x, y) ? 1 : 0);
 
   nlohmann::json meta;
   meta["format"] = "taut-viewer";
@@ -148,6 +158,7 @@ std::string viewer_html(const RenderInput& in, const ViewerOptions& options) {
   meta["tq"] = kTimeQuantum;
   meta["pq"] = kPositionQuantum;
   meta["t0"] = from;
+  meta["bytes"] = raw.size();
   meta["span"] = to - from;
   nlohmann::json conflicts = nlohmann::json::array();
   for (const ConflictMark& c : in.conflicts)

@@ -55,29 +55,42 @@ Packed unpack(const std::string& page) {
   const std::string z = unbase64(between(page, "<script id=\"taut-blob\" type=\"application/octet-stream\">"));
   const std::size_t n = p.meta["agents"], total = p.meta["waypoints"];
   const std::size_t cells = static_cast<std::size_t>(p.meta["width"]) * p.meta["height"].get<std::size_t>();
-  std::string raw(4 * (3 * n + 3 * total) + cells, '\0');
+  std::string raw(p.meta["bytes"].get<std::size_t>(), '\0');
   uLongf size = raw.size();
   EXPECT_EQ(uncompress(reinterpret_cast<Bytef*>(raw.data()), &size, reinterpret_cast<const Bytef*>(z.data()),
                        z.size()),
             Z_OK);
   EXPECT_EQ(size, raw.size());
-  p.ints.resize(3 * n + 3 * total);
+  const auto* bytes = reinterpret_cast<const unsigned char*>(raw.data());
+  p.ints.resize(3 * n);
   for (std::size_t k = 0; k < p.ints.size(); ++k) {
-    const auto* b = reinterpret_cast<const unsigned char*>(raw.data() + 4 * k);
+    const unsigned char* b = bytes + 4 * k;
     p.ints[k] = static_cast<std::int32_t>(b[0] | b[1] << 8 | b[2] << 16 | static_cast<unsigned>(b[3]) << 24);
   }
-  p.map = raw.substr(4 * p.ints.size());
-  const double tq = p.meta["tq"], pq = p.meta["pq"], t0 = p.meta["t0"];
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    std::vector<Waypoint> w;
-    double t = 0, x = 0, y = 0;
-    for (int j = 0; j < p.ints[i]; ++j, ++k) {
-      t += p.ints[3 * n + k], x += p.ints[3 * n + total + k], y += p.ints[3 * n + 2 * total + k];
-      w.push_back({t0 + t / tq, x / pq, y / pq});
+  p.map = raw.substr(12 * n, cells);
+  std::size_t at = 12 * n + cells;
+  const auto varint = [&] {  // zigzag LEB128
+    std::uint64_t u = 0;
+    for (int shift = 0;; shift += 7) {
+      const unsigned char b = bytes[at++];
+      u |= static_cast<std::uint64_t>(b & 0x7f) << shift;
+      if (!(b & 0x80)) break;
     }
-    p.paths.push_back(std::move(w));
-  }
+    return static_cast<std::int64_t>(u >> 1) ^ -static_cast<std::int64_t>(u & 1);
+  };
+  const double tq = p.meta["tq"], pq = p.meta["pq"], t0 = p.meta["t0"];
+  p.paths.resize(n);
+  for (std::size_t i = 0; i < n; ++i) p.paths[i].resize(p.ints[i]);
+  for (int field = 0; field < 3; ++field)
+    for (std::size_t i = 0; i < n; ++i) {
+      double v = 0;
+      for (Waypoint& w : p.paths[i]) {
+        v += static_cast<double>(varint());
+        (field == 0 ? w.t : field == 1 ? w.x : w.y) = field == 0 ? t0 + v / tq : v / pq;
+      }
+    }
+  EXPECT_EQ(at, raw.size());
+  EXPECT_EQ(total, [&] { std::size_t s = 0; for (auto& w : p.paths) s += w.size(); return s; }());
   return p;
 }
 
