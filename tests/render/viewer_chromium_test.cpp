@@ -2,7 +2,8 @@
 // (URL fragment #t=...) the screenshot shows each agent where the plan puts
 // it and nothing where no agent is; conflicts are red at their time; the page
 // asks for nothing but itself (host resolution fails, and every request is
-// recorded). Skips when Chromium is not installed.
+// recorded). Skips when Chromium is not installed (TAUT_CHROMIUM names the
+// browser to use; set it empty to skip).
 #include <gtest/gtest.h>
 
 #include <cmath>
