@@ -12,11 +12,20 @@ endif()
 option(TAUT_BUILD_TESTS "Build the test suite" ON)
 option(TAUT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
-# One layout for the build tree and the install tree: bin/taut finds its
-# plugins in ../lib/taut/plugins relative to itself.
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
-set(TAUT_PLUGIN_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/taut/plugins)
+# One layout for the build tree and the install tree (GNUInstallDirs): bin/taut
+# finds its plugins in <libdir>/taut/plugins and its configs and maps in
+# <datadir>/taut, both relative to itself, so the build tree runs as it is and
+# an install works wherever its prefix is.
+include(GNUInstallDirs)
+set(TAUT_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/taut/plugins)
+set(TAUT_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/taut)
+set(TAUT_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/taut)
+file(RELATIVE_PATH TAUT_PLUGIN_RELATIVE_DIR /${CMAKE_INSTALL_BINDIR} /${TAUT_PLUGIN_INSTALL_DIR})
+file(RELATIVE_PATH TAUT_DATA_RELATIVE_DIR /${CMAKE_INSTALL_BINDIR} /${TAUT_DATA_INSTALL_DIR})
+file(RELATIVE_PATH TAUT_LIB_RELATIVE_DIR /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(TAUT_PLUGIN_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${TAUT_PLUGIN_INSTALL_DIR})
 set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
 
 find_package(Boost 1.74 REQUIRED)
@@ -32,6 +41,7 @@ include(cmake/TautPlugin.cmake)
 add_subdirectory(framework)
 add_subdirectory(plugins)
 add_subdirectory(apps)
+include(cmake/TautInstall.cmake)
 
 if(TAUT_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)

@@ -49,3 +49,6 @@ foreach(dir IN LISTS _test_dirs)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# tests/sdk: the contract suites, the module check and the install.
+add_subdirectory(sdk)

@@ -12,5 +12,5 @@ set_target_properties(taut_octomap_slice_core PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 taut_add_plugin(octomap_slice SOURCES octomap_slice_source.cpp
-                LIBRARIES taut_octomap_slice_core)
+                LIBRARIES taut_octomap_slice_core INSTALL_DIR ${TAUT_PLUGIN_INSTALL_DIR})
 target_compile_options(taut_plugin_octomap_slice PRIVATE -Wall -Wextra)

@@ -7,5 +7,6 @@ taut_add_plugin(pibt8 SOURCES
   pibt.cpp
   pibt8.cpp
   priorities.cpp
-  LIBRARIES Threads::Threads)
+  LIBRARIES Threads::Threads
+  INSTALL_DIR ${TAUT_PLUGIN_INSTALL_DIR})
 target_compile_options(taut_plugin_pibt8 PRIVATE -Wall -Wextra)

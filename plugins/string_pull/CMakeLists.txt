@@ -3,5 +3,6 @@ set(TAUT_STRING_PULL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/string_puller.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/string_pull.cpp
   CACHE INTERNAL "string_pull plugin sources (its tests compile them too)")
-taut_add_plugin(string_pull SOURCES ${TAUT_STRING_PULL_SOURCES})
+taut_add_plugin(string_pull SOURCES ${TAUT_STRING_PULL_SOURCES}
+                INSTALL_DIR ${TAUT_PLUGIN_INSTALL_DIR})
 target_compile_options(taut_plugin_string_pull PRIVATE -Wall -Wextra)

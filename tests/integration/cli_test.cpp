@@ -77,7 +77,7 @@ TEST_F(Cli, PlanWritesAValidPlanFileThatValidates) {
   EXPECT_NE(r.output.find("solved: 60 agents"), std::string::npos) << r.output;
   nlohmann::json j = nlohmann::json::parse(std::ifstream(out));
   EXPECT_EQ(j["format"], "taut-plan");
-  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["version"], 2);
   EXPECT_EQ(j["width"], 32);
   EXPECT_EQ(j["height"], 32);
   ASSERT_EQ(j["agents"].size(), 60u);

@@ -85,7 +85,7 @@ std::string edited(const std::string& from, const std::string& to) {
 TEST(PlanFile, JsonLayout) {
   const nlohmann::json j = nlohmann::json::parse(plan_to_json(sample_plan()));
   EXPECT_EQ(j["format"], "taut-plan");
-  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["version"], 2);
   EXPECT_EQ(j["map"], "warehouse \"east\".map");
   EXPECT_EQ(j["width"], 7);
   EXPECT_EQ(j["height"], 4);
@@ -181,7 +181,7 @@ TEST(PlanFile, StructureErrorsNameFileAndPlace) {
   const Case cases[] = {
       {"\"agents\"", "\"robots\"", {"missing \"agents\""}},
       {"\"taut-plan\"", "\"other\"", {"format", "\"other\""}},
-      {"\"version\": 1", "\"version\": 2", {"version 2"}},
+      {"\"version\": 1", "\"version\": 3", {"version 3"}},
       {"[1, 0, 1]", "[1, 0]", {"agents[0].path[1]", "[t, x, y]"}},
       {"[1, 0, 1]", "[1, \"0\", 1]", {"agents[0].path[1]", "[t, x, y]"}},
       {"[2.5, 2, 1.25]", "[1, 2, 1.25]", {"agents[0].path[2]", "does not increase"}},

@@ -23,7 +23,10 @@ using Json = nlohmann::json;
 using OrderedJson = nlohmann::ordered_json;
 
 constexpr const char* kFormat = "taut-plan";
-constexpr int kVersion = 1;
+// Version 2: a stat of a plugin type that backs two or more instances of the
+// pipeline is written as "<instance id>.<key>". Version 1 files read as before.
+constexpr int kVersion = 2;
+constexpr int kOldestVersion = 1;
 
 // ---- writing ----------------------------------------------------------------
 
@@ -272,9 +275,9 @@ PlanFile read_plan_file(const std::string& path) {
   const Json& format = r.member(j, "format", "");
   if (format != kFormat) r.fail("format", "not a taut plan file (format is " + format.dump() + ")");
   const Json& version = r.member(j, "version", "");
-  if (version != kVersion)
-    r.fail("version", "unsupported version " + version.dump() + " (this build reads version " +
-                          std::to_string(kVersion) + ")");
+  if (!version.is_number_integer() || version < kOldestVersion || version > kVersion)
+    r.fail("version", "unsupported version " + version.dump() + " (this build reads versions " +
+                          std::to_string(kOldestVersion) + " to " + std::to_string(kVersion) + ")");
   PlanFile plan;
   if (auto it = j.find("map"); it != j.end()) {
     if (!it->is_string()) r.fail("map", "expected a string, got " + it->dump());

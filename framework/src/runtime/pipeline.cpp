@@ -78,6 +78,15 @@ std::string check_raw_plan(const Query& q, const DiscretePlan& raw) {
   return {};
 }
 
+// Where a stage's stats go: under "<instance id>." when its plugin type backs
+// more than one instance of the pipeline (so neither overwrites the other),
+// else under their own names (plan file format version 2).
+std::string stats_prefix(const std::vector<Stage>& stages, const Stage& s) {
+  int same_type = 0;
+  for (const Stage& o : stages) same_type += o.type == s.type;
+  return same_type > 1 ? s.id + "." : "";
+}
+
 }  // namespace
 
 Pipeline::Pipeline(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -134,9 +143,10 @@ PipelineResult Pipeline::run(const Grid& grid, const Query& query, const Deadlin
   for (Stage& s : impl_->stages) {
     const auto t0 = Clock::now();
     Status st;
+    Stats stage_stats;
     if (s.kind == PluginKind::Generator) {
       auto* g = static_cast<ConfigurationGenerator*>(s.plugin.get());
-      st = guarded(s.id, s.type, [&] { return g->generate(problem, r.raw, deadline, r.stats); });
+      st = guarded(s.id, s.type, [&] { return g->generate(problem, r.raw, deadline, stage_stats); });
       if (st.ok())
         if (std::string why = check_raw_plan(query, r.raw); !why.empty())
           st = Status{Code::PluginError, why, s.id};
@@ -148,11 +158,11 @@ PipelineResult Pipeline::run(const Grid& grid, const Query& query, const Deadlin
       if (s.kind == PluginKind::Smoother) {
         auto* sm = static_cast<Smoother*>(s.plugin.get());
         st = guarded(s.id, s.type,
-                     [&] { return sm->smooth(problem, r.raw, r.trajectories, r.stats, deadline); });
+                     [&] { return sm->smooth(problem, r.raw, r.trajectories, stage_stats, deadline); });
       } else {
         auto* rs = static_cast<ConflictResolver*>(s.plugin.get());
         st = guarded(s.id, s.type,
-                     [&] { return rs->resolve(problem, r.raw, r.trajectories, r.stats, deadline); });
+                     [&] { return rs->resolve(problem, r.raw, r.trajectories, stage_stats, deadline); });
       }
       if (st.ok()) {
         if (std::string why = check_endpoints(grid, query, r.trajectories, r.raw.reached_goals);
@@ -160,6 +170,8 @@ PipelineResult Pipeline::run(const Grid& grid, const Query& query, const Deadlin
           st = Status{Code::PluginError, why, s.id};
       }
     }
+    const std::string prefix = stats_prefix(impl_->stages, s);
+    for (const auto& [key, value] : stage_stats) r.stats[prefix + key] = value;
     r.timings.push_back({s.id, ms_since(t0)});
     if (!st.ok()) {
       r.status = st;

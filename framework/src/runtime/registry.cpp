@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <cstring>
 #include <map>
 #include <vector>
 
-#include <boost/dll/shared_library.hpp>
-
 #include "builtin_plugins.hpp"
+#include "module_loader.hpp"
+#include "taut/runtime/module_check.hpp"
 #include "taut/core/status.hpp"
 
 namespace taut {
@@ -26,21 +25,6 @@ struct Entry {
 bool is_plugin_file(const fs::path& p) {
   const std::string name = p.filename().string();
   return name.rfind("taut_", 0) == 0 && p.extension() == ".so";
-}
-
-// Why a descriptor is refused, or empty if it is fine.
-std::string check_descriptor(const PluginDescriptor& d) {
-  if (d.abi_version != kPluginAbiVersion)
-    return "built for plugin ABI " + std::to_string(d.abi_version) + ", this taut has ABI " +
-           std::to_string(kPluginAbiVersion);
-  if (!d.fingerprint || std::strcmp(d.fingerprint, TAUT_BUILD_FINGERPRINT) != 0)
-    return std::string("built as '") + (d.fingerprint ? d.fingerprint : "?") +
-           "', this taut is '" TAUT_BUILD_FINGERPRINT "'";
-  if (d.kind < static_cast<int>(PluginKind::Graph) || d.kind > static_cast<int>(PluginKind::Resolver))
-    return "unknown plugin kind " + std::to_string(d.kind);
-  if (!d.type_name || !*d.type_name) return "descriptor has no type name";
-  if (!d.create) return "descriptor has no create function";
-  return {};
 }
 
 }  // namespace
@@ -109,35 +93,21 @@ bool Registry::load(const fs::path& file) {
     impl_->broken.push_back({name, why});
     return false;
   };
-  std::shared_ptr<boost::dll::shared_library> lib;
-  try {
-    // RTLD_NOW: unresolved symbols fail here, not at the plugin's first call.
-    lib = std::make_shared<boost::dll::shared_library>(abs, boost::dll::load_mode::rtld_now);
-  } catch (const std::exception& e) {
-    // Keep the loader's own words ("undefined symbol: ...") when Boost.DLL quotes them.
-    std::string why = e.what();
-    const std::string tag = "dlerror system message: ";
-    if (auto at = why.find(tag); at != std::string::npos) {
-      why = why.substr(at + tag.size());
-      why = why.substr(0, why.rfind("):"));
-    }
-    return fail("cannot be loaded: " + why);
-  }
-  if (!lib->has("taut_plugin_descriptor"))
-    return fail("no taut_plugin_descriptor symbol (not a taut plugin?)");
-  const auto& d = lib->get<const PluginDescriptor>("taut_plugin_descriptor");
-  if (std::string why = check_descriptor(d); !why.empty()) return fail(why);
+  detail::OpenedModule opened = detail::open_module(abs);
+  if (!opened.descriptor) return fail(opened.error);
+  const PluginDescriptor& d = *opened.descriptor;
+  if (std::string why = check_descriptor(d).refusal; !why.empty()) return fail(why);
   Entry e;
   e.info = {static_cast<PluginKind>(d.kind), d.type_name, d.abi_version, name,
             d.summary ? d.summary : ""};
   e.descriptor = &d;
-  e.library = std::move(lib);
+  e.library = std::move(opened.library);
   impl_->add(std::move(e));
   return true;
 }
 
 void Registry::add_builtin(const PluginDescriptor& d) {
-  if (std::string why = check_descriptor(d); !why.empty())
+  if (std::string why = check_descriptor(d).refusal; !why.empty())
     throw Error(Code::InternalError, "built-in plugin refused: " + why);
   Entry e;
   e.info = {static_cast<PluginKind>(d.kind), d.type_name, d.abi_version, "(built-in)",
@@ -197,8 +167,11 @@ std::shared_ptr<Plugin> Registry::create(std::string_view type, PluginKind kind)
 fs::path default_plugin_dir() {
   std::error_code ec;
   fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return fs::path("lib/taut/plugins");
-  return (exe.parent_path() / ".." / "lib" / "taut" / "plugins").lexically_normal();
+#ifndef TAUT_PLUGIN_RELATIVE_DIR
+#define TAUT_PLUGIN_RELATIVE_DIR "../lib/taut/plugins"
+#endif
+  if (ec) return fs::path(TAUT_PLUGIN_RELATIVE_DIR);
+  return (exe.parent_path() / TAUT_PLUGIN_RELATIVE_DIR).lexically_normal();
 }
 
 }  // namespace taut

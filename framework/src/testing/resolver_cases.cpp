@@ -1,15 +1,17 @@
-// The problems the resolver contract suite builds in code (see
-// resolver_contract.hpp): hand-made conflicts, a greedy disk-safe raw planner
-// and a naive string puller.
+// The problems the contract suites build in code (see cases.hpp): hand-made
+// conflicts, random queries, a greedy disk-safe raw planner and a naive
+// string puller.
 #include <algorithm>
 #include <cmath>
 #include <deque>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "taut/core/geometry.hpp"
 #include "taut/core/moves.hpp"
 #include "taut/core/validator.hpp"
-#include "taut/testing/resolver_contract.hpp"
+#include "taut/testing/cases.hpp"
 
 namespace taut::testing {
 
@@ -192,38 +194,58 @@ ResolverCase head_on_case() {
   return c;
 }
 
+namespace {
+
+// One seeded attempt at a random grid and query; false if it does not fit.
+bool try_random_query(int width, int height, int agents, std::uint64_t s, Grid& grid, Query& q,
+                      const std::vector<double>& radii) {
+  std::mt19937_64 rng(s);
+  Grid g(width, height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      if (rng() % 100 < 15) g.set_blocked(x, y, true);
+  std::vector<CellId> free;
+  for (CellId i = 0; i < static_cast<CellId>(g.size()); ++i)
+    if (g.free(i)) free.push_back(i);
+  if (static_cast<int>(free.size()) < 3 * agents) return false;
+  q = Query{};
+  std::vector<char> used_start(g.size(), 0), used_goal(g.size(), 0);
+  for (int i = 0; i < agents; ++i) {
+    CellId st;
+    do st = free[rng() % free.size()];
+    while (used_start[st]);
+    const std::vector<int> d = hops_to(g, st);
+    CellId gl;
+    int tries = 0;
+    do gl = free[rng() % free.size()];
+    while ((used_goal[gl] || d[gl] < 0 || gl == st) && ++tries < 1000);
+    if (tries >= 1000) return false;
+    used_start[st] = used_goal[gl] = 1;
+    q.agents.push_back({i, radii[i % radii.size()]});
+    q.starts.push_back(st);
+    q.goals.push_back(gl);
+  }
+  grid = std::move(g);
+  return true;
+}
+
+}  // namespace
+
+void random_query(int width, int height, int agents, std::uint64_t seed, Grid& grid, Query& query,
+                  std::vector<double> radii) {
+  for (std::uint64_t s = seed; s < seed + 64; ++s)
+    if (try_random_query(width, height, agents, s, grid, query, radii)) return;
+  throw std::runtime_error("random_query: no seed fits " + std::to_string(agents) + " agents");
+}
+
 ResolverCase random_case(int width, int height, int agents, std::uint64_t seed,
                          std::vector<double> radii, double start_time) {
   ResolverCase c;
   for (std::uint64_t s = seed; s < seed + 64; ++s) {
-    std::mt19937_64 rng(s);
-    Grid g(width, height);
-    for (int y = 0; y < height; ++y)
-      for (int x = 0; x < width; ++x)
-        if (rng() % 100 < 15) g.set_blocked(x, y, true);
-    std::vector<CellId> free;
-    for (CellId i = 0; i < static_cast<CellId>(g.size()); ++i)
-      if (g.free(i)) free.push_back(i);
-    if (static_cast<int>(free.size()) < 3 * agents) continue;
+    Grid g;
     Query q;
+    if (!try_random_query(width, height, agents, s, g, q, radii)) continue;
     q.start_time = start_time;
-    std::vector<char> used_start(g.size(), 0), used_goal(g.size(), 0);
-    for (int i = 0; i < agents; ++i) {
-      CellId st;
-      do st = free[rng() % free.size()];
-      while (used_start[st]);
-      const std::vector<int> d = hops_to(g, st);
-      CellId gl;
-      int tries = 0;
-      do gl = free[rng() % free.size()];
-      while ((used_goal[gl] || d[gl] < 0 || gl == st) && ++tries < 1000);
-      if (tries >= 1000) break;
-      used_start[st] = used_goal[gl] = 1;
-      q.agents.push_back({i, radii[i % radii.size()]});
-      q.starts.push_back(st);
-      q.goals.push_back(gl);
-    }
-    if (static_cast<int>(q.size()) != agents) continue;
     DiscretePlan raw = greedy_raw_plan(g, q);
     std::vector<Trajectory> input = naive_pull(g, q, raw);
     if (validate(g, input, radii_of(q)).conflicts.empty()) continue;

@@ -2,12 +2,13 @@
 // The plugin registry. It scans folders for plugin modules (taut_*.so),
 // loads each with RTLD_NOW (a module with a missing symbol is refused at load,
 // not at its first call), checks its descriptor (ABI version, build
-// fingerprint, kind) and creates instances whose deleter keeps the module
-// loaded. Built-in plugins (the MovingAI graph source) need no file.
+// fingerprint, kind: the rule is in module_check.hpp) and creates instances
+// whose deleter keeps the module loaded. Built-in plugins (the MovingAI graph source) need no file.
 //
 // Search path, in order: folders added with add_search_path() (the pipeline's
 // `plugin_path` key), the TAUT_PLUGIN_PATH environment variable (':'-separated),
-// then <dir of the running executable>/../lib/taut/plugins.
+// then <dir of the running executable>/../<libdir>/taut/plugins (the same in
+// the build tree and in an install).
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -69,7 +70,7 @@ class TAUT_API Registry {
   std::unique_ptr<Impl> impl_;
 };
 
-// <dir of the running executable>/../lib/taut/plugins
+// <dir of the running executable>/../<libdir>/taut/plugins
 TAUT_API std::filesystem::path default_plugin_dir();
 
 }  // namespace taut
