@@ -7,5 +7,6 @@ taut_add_plugin(pibt8 SOURCES
   pibt.cpp
   pibt8.cpp
   priorities.cpp
+  swap.cpp
   LIBRARIES Threads::Threads)
 target_compile_options(taut_plugin_pibt8 PRIVATE -Wall -Wextra)

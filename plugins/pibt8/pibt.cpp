@@ -134,6 +134,12 @@ bool Pibt::plan(int i, int waiter) {
     keys[k] = key;
   }
 
+  const int swapper =
+      options_.swap && count > 1 ? swap_partner(i, moves_.target(u, int(keys[0] & 0xF)),
+                                                moves_.target(u, int(keys[count - 1] & 0xF)))
+                                 : -1;
+  if (swapper >= 0) std::reverse(keys, keys + count);
+
   for (int c = 0; c < count; ++c) {
     const int m = int(keys[c] & 0xF);
     const CellId v = moves_.target(u, m);
@@ -152,9 +158,13 @@ bool Pibt::plan(int i, int waiter) {
     occupied_next_[v] = i;
     if (k < 0 || k == i || next_[k] != kNoCell) {
       if (v == u && !pushed && options_.clearing) clear_way(i, keys, c);
+      if (c == 0 && swapper >= 0 && v != u) pull(swapper, u);
       return true;
     }
-    if (plan(k, pushed || !options_.waiting ? -1 : i)) return true;  // priority inheritance
+    if (plan(k, pushed || !options_.waiting ? -1 : i)) {  // priority inheritance
+      if (c == 0 && swapper >= 0 && next_[i] != u) pull(swapper, u);
+      return true;
+    }
     if (next_[i] == u) return true;  // k asked us to wait, and we do
     // k failed and stays at v (it now holds v in occupied_next_): backtrack.
   }

@@ -31,6 +31,15 @@
 // lets the holder plan again, so it can step aside now and be followed next
 // step. Both only turn moves into stays of agents that standing still was
 // already safe for, so the rule's argument still holds.
+//
+// Swap (Okumura, "Improving LaCAM for Scalable Eventually Optimal Multi-Agent
+// Pathfinding", IJCAI 2023): when i and the agent j in its best cell must
+// pass each other along a one-wide passage (walking on from j's cell, no
+// cell with a second way out comes before i would be past j) and a place to
+// pass exists further on, i takes its candidates in reverse order, backing
+// away, and pulls j into the cell it leaves; the same when a neighbour j
+// needs i's cell that way. The pulled move is checked by the disk rule like
+// any other and is simply not made when unsafe, so the argument above holds.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -52,6 +61,7 @@ struct PibtOptions {
   bool disk_rule = true;  // false: vertex and swap checks only (tests show why not)
   bool waiting = true;
   bool clearing = true;
+  bool swap = true;  // false: PIBT and LaCAM as published first (ablation)
 };
 
 class Pibt {
@@ -88,6 +98,17 @@ class Pibt {
   bool disk_safe(int i, int move, int pushed, int staying) const;
   bool constrain(int i, CellId v);  // fixes i's next cell, false if unsafe
   void clear_way(int i, const std::uint64_t* keys, int before);
+  // The agent i should swap with (see above) given its best and its worst
+  // candidate cell, or -1.
+  int swap_partner(int i, CellId best, CellId back) const;
+  int find_swap_partner(int i, CellId best) const;
+  // Walks a passage from `pusher_cell` into `puller_cell` (swap.cpp).
+  bool swap_required(int pusher, int puller, CellId pusher_cell, CellId puller_cell) const;
+  bool swap_possible(CellId pusher_cell, CellId puller_cell) const;
+  // The cell after `from` on a passage entered from `behind`: its exits but
+  // `behind` and dead ends holding an agent at its goal; `exits` counts them.
+  CellId passage_next(CellId behind, CellId from, int& exits) const;
+  void pull(int j, CellId v);  // j follows into v if legal and disk-safe
   void reset(std::size_t n);  // undoes one call's marks
   std::uint32_t distance(int i, CellId c) const {
     const Dist& d = dist_[i];

@@ -61,6 +61,7 @@ Status Pibt8Generator::configure(const Params& params) {
   options_.table_cache_mb = cache_mb;
   options_.clearing = params.get_bool("clearing", options_.clearing);
   options_.waiting = params.get_bool("waiting", options_.waiting);
+  options_.swap = params.get_bool("swap", options_.swap);
   return Status::success();
 }
 
@@ -129,6 +130,7 @@ Status Pibt8Generator::generate(const Problem& problem, DiscretePlan& out, const
   rules.disk_rule = options_.disk_rule;
   rules.waiting = options_.waiting;
   rules.clearing = options_.clearing;
+  rules.swap = options_.swap;
   Pibt pibt(cache_.moves(), collisions, query.goals, tables, seed, rules);
   const Priorities priorities(query.starts, tables, query.goals);
 

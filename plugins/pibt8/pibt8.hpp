@@ -27,6 +27,7 @@ struct Pibt8Options {
   int table_threads = 0;          // threads building distance tables (0: one per core)
   bool clearing = true;
   bool waiting = true;
+  bool swap = true;  // PIBT's swap operation (pibt.hpp); false for ablations
   // Only for tests: false drops the disk-safe rule (vertex and swap checks
   // only), which is not collision-free for disks. Not a parameter.
   bool disk_rule = true;

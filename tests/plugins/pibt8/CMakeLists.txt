@@ -10,7 +10,8 @@ taut_add_test(pibt8_test
     ${CMAKE_CURRENT_SOURCE_DIR}/distance_table_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/pibt8_fuzz_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/pibt8_plan_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/pibt8_registry_test.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/pibt8_registry_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/swap_test.cpp)
 target_include_directories(pibt8_test PRIVATE ${_pibt8_dir})
 
 # Speed: PIBT steps and LaCAM at 1,000 agents, distance tables per goal.

@@ -93,7 +93,7 @@ INSTANTIATE_TEST_SUITE_P(Maps, Pibt8PlainSteps,
 
 // Two agents that must swap in a one-wide corridor whose only passing place
 // is the aisle above: PIBT pushes them back and forth forever, LaCAM finds
-// the way round.
+// the way round (without PIBT's swap, which solves this at once: swap_test).
 TEST(Pibt8Search, LacamSolvesACorridorSwapThatPlainPibtCannot) {
   const taut::Grid grid = grid_from_rows({"......", "@.@@@@", "@.@@@@", "......"});
   for (double radius : {0.35, 0.45}) {
@@ -102,6 +102,7 @@ TEST(Pibt8Search, LacamSolvesACorridorSwapThatPlainPibtCannot) {
       Pibt8Options opt;
       opt.connectivity = connectivity;
       opt.max_steps = 200;
+      opt.swap = false;
       opt.search = taut::pibt8::Search::None;
       taut::DiscretePlan plan;
       taut::Stats stats;
