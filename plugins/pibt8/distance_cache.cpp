@@ -1,6 +1,12 @@
 #include "distance_cache.hpp"
 
+#include <sched.h>
+
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <string>
+#include <system_error>
 #include <thread>
 
 namespace taut::pibt8 {
@@ -31,6 +37,13 @@ std::uint64_t grid_fingerprint(const Grid& grid, int connectivity) {
 }
 }  // namespace
 
+unsigned available_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
 void DistanceCache::attach(const Grid& grid, int connectivity) {
   const std::uint64_t f = grid_fingerprint(grid, connectivity);
   if (attached_ && f == fingerprint_ && moves_.width() == grid.width() &&
@@ -38,52 +51,117 @@ void DistanceCache::attach(const Grid& grid, int connectivity) {
     return;
   fingerprint_ = f;
   attached_ = true;
-  moves_ = GridMoves(grid, connectivity);
   slots_.clear();
+  moves_ = GridMoves(grid, connectivity);
   slots_.resize(grid.size());
   held_ = 0;
-  bytes_ = 0;
+}
+
+std::size_t DistanceCache::bytes() const {
+  std::size_t total = 0;
+  if (held_ > 0)
+    for (const Slot& s : slots_)
+      if (s.table) total += s.table->bytes();
+  return total;
+}
+
+bool DistanceCache::reserve(const std::vector<CellId>& goals, std::size_t budget_bytes,
+                            std::size_t& needed) {
+  std::vector<CellId> distinct(goals);
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  std::size_t fresh = 0, kept = 0;
+  for (CellId g : distinct) {
+    if (slots_[g].table) {
+      slots_[g].last_used = epoch_;  // in use: never evicted below
+      kept += slots_[g].table->bytes();
+    } else {
+      ++fresh;
+    }
+  }
+  needed = kept + fresh * moves_.size() * DistanceTable::kOpenBytesPerCell;
+  if (needed > budget_bytes) return false;
+  evict(budget_bytes - (needed - kept));
+  return true;
 }
 
 const DistanceTable& DistanceCache::get(CellId goal, bool& built) {
   Slot& s = slots_[goal];
   built = !s.table;
   if (built) {
-    s.table = std::make_unique<DistanceTable>(builder_.build(moves_, goal));
+    s.table = std::make_unique<DistanceTable>(moves_, goal);
     ++held_;
-    bytes_ += s.table->bytes();
   }
   s.last_used = epoch_;
   return *s.table;
 }
 
-std::size_t DistanceCache::prefetch(const std::vector<CellId>& goals, unsigned threads) {
-  std::vector<CellId> missing;
-  for (CellId g : goals)
-    if (!slots_[g].table) missing.push_back(g);
-  std::sort(missing.begin(), missing.end());
-  missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
-  std::vector<std::unique_ptr<DistanceTable>> built(missing.size());
-  const unsigned workers = std::max(1u, std::min<unsigned>(threads, unsigned(missing.size() / 8)));
-  auto work = [&](unsigned w, DistanceTableBuilder& builder) {
-    for (std::size_t k = w; k < missing.size(); k += workers)
-      built[k] = std::make_unique<DistanceTable>(builder.build(moves_, missing[k]));
-  };
-  std::vector<DistanceTableBuilder> builders(workers - 1);
-  std::vector<std::thread> pool;
-  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w, std::ref(builders[w - 1]));
-  work(0, builder_);
-  for (auto& t : pool) t.join();
-  for (std::size_t k = 0; k < missing.size(); ++k) {
-    bytes_ += built[k]->bytes();
-    ++held_;
-    slots_[missing[k]].table = std::move(built[k]);
+Status DistanceCache::prefetch(const std::vector<CellId>& goals, const std::vector<CellId>& starts,
+                               unsigned threads, const Deadline& deadline) {
+  // One task per distinct goal: its table, searched to each of its starts.
+  std::vector<std::pair<CellId, CellId>> pairs;
+  for (std::size_t i = 0; i < goals.size(); ++i) pairs.emplace_back(goals[i], starts[i]);
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<std::size_t> first;  // task k: pairs[first[k], first[k + 1])
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    if (k == 0 || pairs[k].first != pairs[k - 1].first) first.push_back(k);
+  first.push_back(pairs.size());
+  const std::size_t tasks = first.size() - 1;
+  std::vector<const DistanceTable*> table(tasks);
+  for (std::size_t k = 0; k < tasks; ++k) {
+    bool built = false;
+    table[k] = &get(pairs[first[k]].first, built);
   }
-  return missing.size();
+  const unsigned workers = std::max(1u, std::min<unsigned>(threads, unsigned(tasks / 8)));
+  std::atomic<bool> stop{false}, expired{false};
+  std::vector<std::exception_ptr> errors(workers);
+  auto work = [&](unsigned w) {
+    try {
+      for (std::size_t k = w; k < tasks && !stop.load(std::memory_order_relaxed); k += workers) {
+        if (before_search) before_search(table[k]->goal());
+        for (std::size_t p = first[k]; p < first[k + 1]; ++p) {
+          if (!table[k]->settle_before(pairs[p].second, deadline)) {
+            expired = true;
+            stop = true;
+            return;
+          }
+        }
+      }
+    } catch (...) {
+      errors[w] = std::current_exception();
+      stop = true;
+    }
+  };
+  std::vector<std::thread> pool;
+  try {
+    for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  } catch (const std::system_error&) {
+    // No more threads: the ones started and this one do the work.
+  }
+  work(0);
+  for (auto& t : pool) t.join();
+  for (const std::exception_ptr& e : errors) {
+    if (!e) continue;
+    try {
+      std::rethrow_exception(e);
+    } catch (const std::bad_alloc&) {
+      return Status::error(Code::OutOfMemory, "out of memory while building distance tables (" +
+                                                  std::to_string(tasks) + " goals, " +
+                                                  std::to_string(moves_.size()) + " cells each)");
+    } catch (const std::exception& x) {
+      return Status::error(Code::InternalError,
+                           std::string("while building distance tables: ") + x.what());
+    }
+  }
+  if (expired)
+    return Status::error(deadline.cancelled() ? Code::Cancelled : Code::Timeout,
+                         "deadline passed while building distance tables");
+  return Status::success();
 }
 
 void DistanceCache::evict(std::size_t budget_bytes) {
-  if (bytes_ <= budget_bytes) return;
+  std::size_t total = bytes();
+  if (total <= budget_bytes) return;
   std::vector<CellId> old;
   for (CellId c = 0; c < CellId(slots_.size()); ++c)
     if (slots_[c].table && slots_[c].last_used < epoch_) old.push_back(c);
@@ -92,8 +170,8 @@ void DistanceCache::evict(std::size_t budget_bytes) {
            (slots_[a].last_used == slots_[b].last_used && a < b);
   });
   for (CellId c : old) {
-    if (bytes_ <= budget_bytes) break;
-    bytes_ -= slots_[c].table->bytes();
+    if (total <= budget_bytes) break;
+    total -= slots_[c].table->bytes();
     --held_;
     slots_[c].table.reset();
   }

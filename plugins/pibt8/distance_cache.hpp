@@ -2,15 +2,24 @@
 // Distance tables kept across generate() calls: one per distinct goal,
 // shared by every agent with that goal. Windowed planning asks again with new
 // goals on the same grid, so tables are reused, and the least recently used
-// ones are dropped once the cache grows past its byte budget.
+// ones are dropped once the cache grows past its byte budget. Tables are lazy
+// (distance_table.hpp): a query's tables are first searched, on several
+// threads, only as far as the agents' starts, then grow as PIBT asks.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
 #include "distance_table.hpp"
 #include "grid_moves.hpp"
+#include "taut/core/deadline.hpp"
+#include "taut/core/status.hpp"
 
 namespace taut::pibt8 {
+
+// The CPUs this process may run on (its affinity mask, so taskset and
+// cgroup cpusets hold), at least 1.
+unsigned available_cpus();
 
 class DistanceCache {
  public:
@@ -21,19 +30,28 @@ class DistanceCache {
 
   // Starts a query: tables fetched from now on count as in use.
   void begin_query() { ++epoch_; }
-  // The table of `goal`, built if missing (`built` says so). The reference
-  // stays valid until the next attach() or evict().
+  // Makes room for the tables of `goals` within `budget_bytes`, dropping
+  // tables not in use; false (nothing changed) if even then they cannot
+  // fit, with the bytes they would need in `needed`.
+  bool reserve(const std::vector<CellId>& goals, std::size_t budget_bytes, std::size_t& needed);
+  // The table of `goal`, created (nothing expanded) if missing: `built`
+  // says so. The reference stays valid until the next attach() or evict().
   const DistanceTable& get(CellId goal, bool& built);
-  // Builds the missing tables of `goals` on up to `threads` threads (tables
-  // are independent, so the result is the same for any thread count).
-  // Returns how many were built.
-  std::size_t prefetch(const std::vector<CellId>& goals, unsigned threads);
+  // Searches the tables of goals[i] until starts[i] is final, on up to
+  // `threads` threads (one table per thread at a time, so the tables are
+  // the same for any count). Timeout or Cancelled at the deadline (checked
+  // every few thousand cells), OutOfMemory if a thread ran out of memory.
+  Status prefetch(const std::vector<CellId>& goals, const std::vector<CellId>& starts,
+                  unsigned threads, const Deadline& deadline);
   // Drops least recently used tables not fetched in this query until at most
   // `budget_bytes` are held.
   void evict(std::size_t budget_bytes);
 
   std::size_t tables() const { return held_; }
-  std::size_t bytes() const { return bytes_; }
+  std::size_t bytes() const;
+  // Fault injection for tests: called on a worker thread before it searches
+  // the table of a goal.
+  std::function<void(CellId)> before_search;
 
  private:
   struct Slot {
@@ -43,11 +61,9 @@ class DistanceCache {
   std::uint64_t fingerprint_ = 0;
   bool attached_ = false;
   GridMoves moves_;
-  DistanceTableBuilder builder_;
   std::vector<Slot> slots_;  // indexed by goal cell
   std::uint64_t epoch_ = 0;
   std::size_t held_ = 0;
-  std::size_t bytes_ = 0;
 };
 
 }  // namespace taut::pibt8

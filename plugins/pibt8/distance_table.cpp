@@ -44,82 +44,116 @@ const CanonicalTable kCanonical;
 
 }  // namespace
 
-// Dijkstra from `goal` into dist (of type T, filled with `inf`); false if a
-// distance reached `inf` (T too narrow).
-template <class T>
-bool DistanceTableBuilder::search(const GridMoves& moves, CellId goal, T* dist, T inf) {
-  const std::size_t n = moves.size();
-  // A cell is popped at most once with its final key and then pushes at most
-  // four entries into each queue.
-  orthogonal_.resize(4 * n + 1);
-  diagonal_.resize(4 * n + 1);
-  entered_.assign(n, 0);
-  std::uint64_t* qo = orthogonal_.data();
-  std::uint64_t* qd = diagonal_.data();
-  std::uint8_t* entered = entered_.data();  // by which moves, at the final key
-  std::size_t ho = 0, to = 0, hd = 0, td = 0;
-  int delta[9];
-  for (int m = 0; m < 9; ++m) delta[m] = moves.delta(m);
-  // 4-connected paths must turn where no diagonal does it for them: no
-  // pruning there (a breadth-first search).
-  const bool canonical = moves.connectivity() == 8;
-
-  dist[goal] = 0;
-  entered[goal] = 0xFF;  // every move
-  qo[to++] = std::uint64_t(goal);
-  while (ho < to || hd < td) {
-    std::uint64_t e;
-    if (hd == td || (ho < to && qo[ho] <= qd[hd]))
-      e = qo[ho++];
-    else
-      e = qd[hd++];
-    const auto key = std::uint32_t(e >> 32);
-    const auto c = CellId(std::uint32_t(e));
-    if (dist[c] != key) continue;  // a stale entry
-    std::uint32_t next = 0xFF;
-    if (canonical && entered[c] != 0xFF) {
-      const std::uint32_t around = moves.blocked_around(c) >> 1;
-      next = 0;
-      for (std::uint32_t in = entered[c]; in != 0; in &= in - 1)
-        next |= kCanonical.successors[__builtin_ctz(in)][around];
-    }
-    next &= std::uint32_t(moves.mask(c)) >> 1;
-    for (; next != 0; next &= next - 1) {
-      const int m = __builtin_ctz(next) + 1;
-      const CellId v = c + delta[m];
-      const bool diagonal = m >= 5;
-      const std::uint32_t nd = key + (diagonal ? kDiagonalCost : kOrthogonalCost);
-      const std::uint32_t old = dist[v];
-      if (nd < old) {
-        dist[v] = T(nd);
-        entered[v] = std::uint8_t(move_bit(m));
-        if (diagonal)
-          qd[td++] = (std::uint64_t(nd) << 32) | std::uint32_t(v);
-        else
-          qo[to++] = (std::uint64_t(nd) << 32) | std::uint32_t(v);
-      } else if (old == inf) {
-        return false;  // nd >= inf: T is too narrow for this map
-      } else if (nd == old) {
-        entered[v] |= std::uint8_t(move_bit(m));
-      }
-    }
-  }
-  return true;
+DistanceTable::DistanceTable(const GridMoves& moves, CellId goal)
+    : moves_(&moves), goal_(goal), narrow_(moves.size(), kNarrowUnreachable),
+      entered_(moves.size(), 0) {
+  narrow_[goal] = 0;
+  entered_[goal] = 0xFF;  // every move
+  orthogonal_.push_back(std::uint64_t(goal));
 }
 
-DistanceTable DistanceTableBuilder::build(const GridMoves& moves, CellId goal) {
-  DistanceTable table;
-  table.goal_ = goal;
-  // Most maps fit 16 bits. The search runs in a work array that stays in
-  // cache from one table to the next; the table gets one sequential copy.
-  narrow_.assign(moves.size(), DistanceTable::kNarrowUnreachable);
-  if (search<std::uint16_t>(moves, goal, narrow_.data(), DistanceTable::kNarrowUnreachable)) {
-    table.narrow_ = narrow_;
-    return table;
+std::size_t DistanceTable::bytes() const {
+  return narrow_.capacity() * sizeof(std::uint16_t) + wide_.capacity() * sizeof(std::uint32_t) +
+         entered_.capacity() +
+         (orthogonal_.capacity() + diagonal_.capacity()) * sizeof(std::uint64_t);
+}
+
+void DistanceTable::store(CellId v, std::uint32_t d) const {
+  if (wide_.empty()) {
+    if (d < kNarrowUnreachable) {
+      narrow_[v] = std::uint16_t(d);
+      return;
+    }
+    // The map's distances outgrow 16 bits: widen once.
+    wide_.resize(narrow_.size());
+    for (std::size_t k = 0; k < narrow_.size(); ++k)
+      wide_[k] = narrow_[k] == kNarrowUnreachable ? kUnreachable : narrow_[k];
+    std::vector<std::uint16_t>().swap(narrow_);
   }
-  table.wide_.assign(moves.size(), DistanceTable::kUnreachable);
-  search<std::uint32_t>(moves, goal, table.wide_.data(), DistanceTable::kUnreachable);
-  return table;
+  wide_[v] = d;
+}
+
+void DistanceTable::finish() const {
+  settled_ = kUnreachable;
+  std::vector<std::uint8_t>().swap(entered_);
+  std::vector<std::uint64_t>().swap(orthogonal_);
+  std::vector<std::uint64_t>().swap(diagonal_);
+  head_orthogonal_ = head_diagonal_ = 0;
+}
+
+void DistanceTable::pop() const {
+  const bool from_orthogonal =
+      head_diagonal_ == diagonal_.size() ||
+      (head_orthogonal_ < orthogonal_.size() &&
+       orthogonal_[head_orthogonal_] <= diagonal_[head_diagonal_]);
+  const std::uint64_t e =
+      from_orthogonal ? orthogonal_[head_orthogonal_++] : diagonal_[head_diagonal_++];
+  const auto key = std::uint32_t(e >> 32);
+  const auto c = CellId(std::uint32_t(e));
+  if (raw(c) != key) return;  // a stale entry
+  const GridMoves& moves = *moves_;
+  std::uint32_t next = 0xFF;
+  // 4-connected paths must turn where no diagonal does it for them: no
+  // pruning there (a breadth-first search).
+  if (moves.connectivity() == 8 && entered_[c] != 0xFF) {
+    const std::uint32_t around = moves.blocked_around(c) >> 1;
+    next = 0;
+    for (std::uint32_t in = entered_[c]; in != 0; in &= in - 1)
+      next |= kCanonical.successors[__builtin_ctz(in)][around];
+  }
+  next &= std::uint32_t(moves.mask(c)) >> 1;
+  for (; next != 0; next &= next - 1) {
+    const int m = __builtin_ctz(next) + 1;
+    const CellId v = moves.target(c, m);
+    const bool diagonal = m >= 5;
+    const std::uint32_t nd = key + (diagonal ? kDiagonalCost : kOrthogonalCost);
+    const std::uint32_t old = raw(v);
+    if (nd < old) {
+      store(v, nd);
+      entered_[v] = std::uint8_t(move_bit(m));
+      (diagonal ? diagonal_ : orthogonal_).push_back((std::uint64_t(nd) << 32) | std::uint32_t(v));
+    } else if (nd == old) {
+      entered_[v] |= std::uint8_t(move_bit(m));
+    }
+  }
+}
+
+bool DistanceTable::expand(CellId c, const Deadline* deadline) const {
+  for (std::uint32_t budget = 0;; ++budget) {
+    // Drop what was popped once it is most of a queue (keeps the memory of
+    // an open search to its frontier).
+    for (auto* q : {&orthogonal_, &diagonal_}) {
+      std::size_t& head = q == &orthogonal_ ? head_orthogonal_ : head_diagonal_;
+      if (head > 4096 && head * 2 > q->size()) {
+        q->erase(q->begin(), q->begin() + std::ptrdiff_t(head));
+        head = 0;
+      }
+    }
+    const bool empty_o = head_orthogonal_ == orthogonal_.size();
+    const bool empty_d = head_diagonal_ == diagonal_.size();
+    if (empty_o && empty_d) {
+      finish();
+      return true;
+    }
+    const std::uint64_t front =
+        empty_d ? orthogonal_[head_orthogonal_]
+                : empty_o ? diagonal_[head_diagonal_]
+                          : std::min(orthogonal_[head_orthogonal_], diagonal_[head_diagonal_]);
+    settled_ = std::uint32_t(front >> 32);
+    if (c != kNoCell && raw(c) <= settled_) return true;
+    if (deadline && (budget & 4095) == 4095 && deadline->expired()) return false;
+    pop();
+  }
+}
+
+std::uint32_t DistanceTable::settle(CellId c) const {
+  if (!is_complete()) expand(c, nullptr);
+  return c == kNoCell ? kUnreachable : raw(c);
+}
+
+bool DistanceTable::settle_before(CellId c, const Deadline& deadline) const {
+  if (is_complete() || raw(c) <= settled_) return true;
+  return expand(c, &deadline);
 }
 
 }  // namespace taut::pibt8

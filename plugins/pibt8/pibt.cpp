@@ -18,8 +18,7 @@ Pibt::Pibt(const GridMoves& moves, const MoveTable& collisions, std::vector<Cell
   next_.assign(n, kNoCell);
   next_move_.assign(n, 0);
   failed_.assign(n, 0);
-  dist_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) set_table(int(i), tables[i]);
+  tables_ = std::move(tables);
   neighbours_.resize(n * kMaxNeighbours);
   neighbour_count_.assign(n, 0);
   ghosts_.assign(n, kNoCell);
@@ -27,9 +26,7 @@ Pibt::Pibt(const GridMoves& moves, const MoveTable& collisions, std::vector<Cell
   occupied_next_.assign(moves.size(), -1);
 }
 
-void Pibt::set_table(int i, const DistanceTable* t) {
-  dist_[i] = {t->wide() ? nullptr : t->narrow_data(), t->wide() ? t->wide_data() : nullptr};
-}
+void Pibt::set_table(int i, const DistanceTable* t) { tables_[i] = t; }
 
 bool Pibt::next(const Configuration& from, std::span<const std::int32_t> order,
                 std::span<const Constraint> constraints, Configuration& to) {

@@ -110,15 +110,7 @@ class Pibt {
   CellId passage_next(CellId behind, CellId from, int& exits) const;
   void pull(int j, CellId v);  // j follows into v if legal and disk-safe
   void reset(std::size_t n);  // undoes one call's marks
-  std::uint32_t distance(int i, CellId c) const {
-    const Dist& d = dist_[i];
-    return d.narrow ? d.narrow[c] : d.wide[c];
-  }
-
-  struct Dist {
-    const std::uint16_t* narrow;
-    const std::uint32_t* wide;
-  };
+  std::uint32_t distance(int i, CellId c) const { return tables_[i]->at(c); }
 
   const GridMoves& moves_;
   const MoveTable& collisions_;
@@ -128,7 +120,7 @@ class Pibt {
   std::vector<CellId> next_, goal_;
   std::vector<std::uint8_t> next_move_;
   std::vector<std::uint8_t> failed_;  // stays because every candidate failed
-  std::vector<Dist> dist_;
+  std::vector<const DistanceTable*> tables_;  // lazy: may expand on a lookup
   std::vector<std::int32_t> occupied_now_, occupied_next_;  // by cell: agent or -1
   std::vector<Neighbour> neighbours_;                       // kMaxNeighbours per agent
   std::vector<std::uint8_t> neighbour_count_;

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <string>
-#include <thread>
 
 #include "lacam.hpp"
 #include "move_table.hpp"
@@ -79,17 +78,30 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, const Deadline& dead
   const auto t0 = std::chrono::steady_clock::now();
   cache_.attach(grid, options_.connectivity);
   cache_.begin_query();
+  // Refuse up front what cannot fit: every table of this query may have to
+  // be searched in full.
+  const std::size_t budget = std::size_t(options_.table_cache_mb * 1048576.0);
+  std::size_t needed = 0;
+  if (!cache_.reserve(query.goals, budget, needed))
+    return Status::error(
+        Code::OutOfMemory,
+        "the distance tables of this query (" + std::to_string(query.size()) + " agents on " +
+            std::to_string(grid.width()) + " x " + std::to_string(grid.height()) + " cells) need " +
+            std::to_string(needed / 1048576 + 1) + " MB, more than table_cache_mb = " +
+            std::to_string(std::int64_t(options_.table_cache_mb)));
   tables.assign(query.size(), nullptr);
   longest = 0.0;
   int built = 0;
-  const unsigned threads = options_.table_threads > 0 ? unsigned(options_.table_threads)
-                                                      : std::thread::hardware_concurrency();
-  const std::size_t prebuilt = cache_.prefetch(query.goals, threads);
   for (std::size_t i = 0; i < query.size(); ++i) {
-    if (deadline.expired()) return deadline_status(deadline, "while building distance tables");
     bool fresh = false;
     tables[i] = &cache_.get(query.goals[i], fresh);
     built += fresh;
+  }
+  const unsigned threads =
+      options_.table_threads > 0 ? unsigned(options_.table_threads) : available_cpus();
+  if (Status st = cache_.prefetch(query.goals, query.starts, threads, deadline); !st.ok())
+    return st;
+  for (std::size_t i = 0; i < query.size(); ++i) {
     if (!tables[i]->reachable(query.starts[i]))
       return Status::error(Code::NoSolution,
                            "agent " + std::to_string(query.agents[i].id) + ": goal " +
@@ -98,8 +110,6 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, const Deadline& dead
                                std::to_string(options_.connectivity) + "-connected moves");
     longest = std::max(longest, tables[i]->cells(query.starts[i]));
   }
-  cache_.evict(std::size_t(options_.table_cache_mb * 1048576.0));
-  built += int(prebuilt);
   stats["distance_tables"] = built;
   stats["distance_tables_reused"] = double(query.size()) - built;
   stats["distance_table_ms"] = ms_since(t0);
@@ -173,8 +183,13 @@ Status Pibt8Generator::generate(const Problem& problem, DiscretePlan& out, const
     stats["pibt_calls"] = double(out.steps());
   }
   out.reached_goals = out.configs.back() == query.goals;
+  std::size_t short_of_goal = 0;
+  for (std::size_t i = 0; i < query.size(); ++i)
+    short_of_goal += out.configs.back()[i] != query.goals[i];
+  stats["agents_short"] = double(short_of_goal);
   stats["pibt_steps"] = double(out.steps());
   stats["pibt_ms"] = ms_since(t0);
+  stats["distance_table_mb"] = double(cache_.bytes()) / 1048576.0;
   if (status.ok() && !out.reached_goals && query.horizon == 0)
     log().info("pibt8: stopped after {} steps with agents away from their goals", out.steps());
   return status;

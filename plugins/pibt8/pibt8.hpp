@@ -23,7 +23,7 @@ struct Pibt8Options {
   std::int64_t max_nodes = 0;  // LaCAM configurations; 0: no cap but search_mb
   double search_mb = 1024.0;   // LaCAM's memory budget
   std::int64_t seed = 0;
-  double table_cache_mb = 1024.0;
+  double table_cache_mb = 4096.0;  // every table, this query's included
   int table_threads = 0;          // threads building distance tables (0: one per core)
   bool clearing = true;
   bool waiting = true;

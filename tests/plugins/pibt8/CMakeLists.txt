@@ -7,6 +7,7 @@ taut_add_test(pibt8_test
   SOURCES
     ${_pibt8_sources}
     ${CMAKE_CURRENT_SOURCE_DIR}/disk_rule_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/distance_cache_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/distance_table_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/pibt8_fuzz_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/pibt8_plan_test.cpp

@@ -232,16 +232,19 @@ TEST(Pibt8DistanceCache, TablesAreReusedAcrossCallsAndRebuiltForANewGrid) {
 TEST(Pibt8DistanceCache, EvictsOnlyTablesNotInUse) {
   const taut::Grid g = taut::read_movingai_map(map_path("random-32-32-20.map"));
   taut::pibt8::Pibt8Options opt;
-  opt.table_cache_mb = 0.0;  // keep only what the current query needs
+  // Room for one query's 20 open tables (estimated at 100 KB) and for
+  // some 25 complete ones (2 KB each) of older queries, not for all 60.
+  opt.table_cache_mb = 0.2;
   taut::pibt8::Pibt8Generator gen(opt);
   taut::DiscretePlan plan;
   taut::Stats stats;
   for (std::uint64_t seed : {1, 2, 3}) {
     const taut::Query q = taut::random_query(g, 20, 0.35, seed, 8);
     ASSERT_TRUE(gen.generate({g, q}, plan, taut::Deadline::never(), stats).ok());
-    EXPECT_EQ(gen.cache().tables(), 20u);
-    EXPECT_EQ(gen.cache().bytes(), 20 * 2 * g.size());
+    EXPECT_GE(gen.cache().tables(), 20u);
+    EXPECT_LT(gen.cache().tables(), 50u);  // older tables were dropped
     expect_valid_plan(g, q, plan, 8);
+
   }
 }
 

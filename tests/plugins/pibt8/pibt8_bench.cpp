@@ -124,7 +124,7 @@ void BM_DistanceTable(benchmark::State& state) {
   for (auto _ : state) {
     DistanceTable t = builder.build(moves, goals[k++ % goals.size()]);
     bytes = t.bytes();
-    benchmark::DoNotOptimize(t.narrow_data());
+    benchmark::DoNotOptimize(t.at(0));
   }
   state.counters["bytes_per_cell"] = double(bytes) / double(berlin().size());
 }
