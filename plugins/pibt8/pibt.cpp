@@ -18,8 +18,7 @@ Pibt::Pibt(const GridMoves& moves, const MoveTable& collisions, std::vector<Cell
   next_.assign(n, kNoCell);
   next_move_.assign(n, 0);
   failed_.assign(n, 0);
-  dist_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) set_table(int(i), tables[i]);
+  tables_ = std::move(tables);
   neighbours_.resize(n * kMaxNeighbours);
   neighbour_count_.assign(n, 0);
   ghosts_.assign(n, kNoCell);
@@ -27,9 +26,7 @@ Pibt::Pibt(const GridMoves& moves, const MoveTable& collisions, std::vector<Cell
   occupied_next_.assign(moves.size(), -1);
 }
 
-void Pibt::set_table(int i, const DistanceTable* t) {
-  dist_[i] = {t->wide() ? nullptr : t->narrow_data(), t->wide() ? t->wide_data() : nullptr};
-}
+void Pibt::set_table(int i, const DistanceTable* t) { tables_[i] = t; }
 
 bool Pibt::next(const Configuration& from, std::span<const std::int32_t> order,
                 std::span<const Constraint> constraints, Configuration& to) {
@@ -134,6 +131,12 @@ bool Pibt::plan(int i, int waiter) {
     keys[k] = key;
   }
 
+  const int swapper =
+      options_.swap && count > 1 ? swap_partner(i, moves_.target(u, int(keys[0] & 0xF)),
+                                                moves_.target(u, int(keys[count - 1] & 0xF)))
+                                 : -1;
+  if (swapper >= 0) std::reverse(keys, keys + count);
+
   for (int c = 0; c < count; ++c) {
     const int m = int(keys[c] & 0xF);
     const CellId v = moves_.target(u, m);
@@ -152,9 +155,13 @@ bool Pibt::plan(int i, int waiter) {
     occupied_next_[v] = i;
     if (k < 0 || k == i || next_[k] != kNoCell) {
       if (v == u && !pushed && options_.clearing) clear_way(i, keys, c);
+      if (c == 0 && swapper >= 0 && v != u) pull(swapper, u);
       return true;
     }
-    if (plan(k, pushed || !options_.waiting ? -1 : i)) return true;  // priority inheritance
+    if (plan(k, pushed || !options_.waiting ? -1 : i)) {  // priority inheritance
+      if (c == 0 && swapper >= 0 && next_[i] != u) pull(swapper, u);
+      return true;
+    }
     if (next_[i] == u) return true;  // k asked us to wait, and we do
     // k failed and stays at v (it now holds v in occupied_next_): backtrack.
   }

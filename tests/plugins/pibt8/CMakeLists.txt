@@ -7,10 +7,12 @@ taut_add_test(pibt8_test
   SOURCES
     ${_pibt8_sources}
     ${CMAKE_CURRENT_SOURCE_DIR}/disk_rule_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/distance_cache_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/distance_table_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/pibt8_fuzz_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/pibt8_plan_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/pibt8_registry_test.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/pibt8_registry_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/swap_test.cpp)
 target_include_directories(pibt8_test PRIVATE ${_pibt8_dir})
 
 # Speed: PIBT steps and LaCAM at 1,000 agents, distance tables per goal.
