@@ -28,6 +28,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 include(cmake/TautPlugin.cmake)
+include(cmake/TautSanitize.cmake)
 
 add_subdirectory(framework)
 add_subdirectory(plugins)

@@ -11,6 +11,9 @@ target_compile_options(taut_octomap_slice_core PRIVATE -Wall -Wextra)
 set_target_properties(taut_octomap_slice_core PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-taut_add_plugin(octomap_slice SOURCES octomap_slice_source.cpp
+# RESIDENT: liboctomap registers every tree type at load time, in a heap map
+# reachable only from its own data segment; unloading it would leak that map
+# (LeakSanitizer reports 2,840 bytes at every exit). Kept loaded instead.
+taut_add_plugin(octomap_slice RESIDENT SOURCES octomap_slice_source.cpp
                 LIBRARIES taut_octomap_slice_core)
 target_compile_options(taut_plugin_octomap_slice PRIVATE -Wall -Wextra)

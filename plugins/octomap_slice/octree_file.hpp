@@ -24,6 +24,13 @@ struct OctreeFile {
 
 OctreeFile load_octree(const std::string& path);
 
+// The same from a file's bytes already in memory; `label` names it in errors.
+// Before OctoMap allocates anything, the header's node count and the nodes the
+// data really holds are checked against the memory limit (taut/io/
+// memory_limit.hpp), and data that ends early or nests deeper than the tree's
+// 16 levels is refused.
+OctreeFile parse_octree(const std::string& bytes, const std::string& label);
+
 // Takes ownership of a tree built in memory; throws InputError if it is empty.
 OctreeFile adopt_octree(std::unique_ptr<octomap::OcTree> tree, std::string label);
 

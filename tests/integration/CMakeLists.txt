@@ -18,3 +18,10 @@ if(Python3_Interpreter_FOUND)
     set_tests_properties(IndependentCheck.${map} PROPERTIES TIMEOUT 600)
   endforeach()
 endif()
+
+# Memory limits of the map and OctoMap readers, in process and through the CLI.
+if(TARGET taut_octomap_slice_core)
+  taut_add_test(integration_resource_limits_test SOURCES resource_limits_test.cpp
+                LIBRARIES taut_test_support taut_octomap_slice_core)
+  add_dependencies(integration_resource_limits_test taut_cli)
+endif()

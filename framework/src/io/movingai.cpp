@@ -4,15 +4,18 @@
 
 #include <charconv>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 
 #include "taut/core/status.hpp"
+#include "taut/io/memory_limit.hpp"
 #include "taut/io/plan_file.hpp"
 #include "text_file.hpp"
 
 namespace taut {
 
 using io_detail::input_error;
+using io_detail::LineCursor;
 
 namespace {
 
@@ -35,15 +38,15 @@ bool parse_number(std::string_view s, T& out) {
 
 bool is_free_char(char c) { return c == '.' || c == 'G' || c == 'E' || c == 'S'; }
 
-// Reads header line `index` ("height 256"); returns the number.
-int header_size(const std::vector<std::string_view>& lines, std::size_t index,
-                std::string_view word, const std::string& source) {
-  const int line_no = static_cast<int>(index) + 1;
+// Reads a header line ("height 256"); returns the number.
+int header_size(LineCursor& lines, std::string_view word, const std::string& source) {
+  const auto line = lines.next();
+  const int line_no = lines.line_no();
   const std::string expected = "expected '" + std::string(word) + " <number>'";
-  if (index >= lines.size()) throw input_error(source, line_no, expected + ", file ends");
-  const auto words = io_detail::split_words(lines[index]);
+  if (!line) throw input_error(source, line_no, expected + ", file ends");
+  const auto words = io_detail::split_words(*line);
   if (words.size() != 2 || words[0] != word)
-    throw input_error(source, line_no, expected + ", got " + quoted(lines[index]));
+    throw input_error(source, line_no, expected + ", got " + quoted(*line));
   long long value = 0;
   if (!parse_number(words[1], value))
     throw input_error(source, line_no, std::string(word) + " " + quoted(words[1]) + " is not a number");
@@ -54,55 +57,54 @@ int header_size(const std::vector<std::string_view>& lines, std::size_t index,
   return static_cast<int>(value);
 }
 
-void expect_line(const std::vector<std::string_view>& lines, std::size_t index,
-                 std::string_view text, const std::string& source) {
-  const int line_no = static_cast<int>(index) + 1;
+void expect_line(LineCursor& lines, std::string_view text, const std::string& source) {
+  const auto line = lines.next();
+  const int line_no = lines.line_no();
   const std::string expected = "expected '" + std::string(text) + "'";
-  if (index >= lines.size()) throw input_error(source, line_no, expected + ", file ends");
-  const auto words = io_detail::split_words(lines[index]);
-  const auto wanted = io_detail::split_words(text);
-  if (words != wanted) throw input_error(source, line_no, expected + ", got " + quoted(lines[index]));
+  if (!line) throw input_error(source, line_no, expected + ", file ends");
+  if (io_detail::split_words(*line) != io_detail::split_words(text))
+    throw input_error(source, line_no, expected + ", got " + quoted(*line));
 }
 
 }  // namespace
 
 Grid parse_movingai_map(const std::string& text, const std::string& source) {
-  const auto lines = io_detail::split_lines(text);
-  if (lines.empty()) throw input_error(source, 1, "expected 'type octile', the file is empty");
-  expect_line(lines, 0, "type octile", source);
-  const int height = header_size(lines, 1, "height", source);
-  const int width = header_size(lines, 2, "width", source);
-  if (static_cast<long long>(width) * height > kMaxCells)
-    throw input_error(source, 3, "a " + std::to_string(width) + "x" + std::to_string(height) +
-                                     " map is too large");
-  expect_line(lines, 3, "map", source);
-
-  // Trailing blank lines are not rows: a file that ends in them is truncated.
-  std::size_t content_end = lines.size();
-  while (content_end > 4 && io_detail::is_blank(lines[content_end - 1])) --content_end;
+  LineCursor lines(text);
+  if (lines.at_end())
+    throw input_error(source, 1, "expected 'type octile', the file is empty");
+  expect_line(lines, "type octile", source);
+  const int height = header_size(lines, "height", source);
+  const int width = header_size(lines, "width", source);
+  const long long cells = static_cast<long long>(width) * height;
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  if (cells > kMaxCells) throw input_error(source, 3, "a " + size + " map is too large");
+  // Refused before a row is read: the grid takes one byte per cell.
+  check_memory(source, static_cast<std::uint64_t>(cells) * sizeof(std::uint8_t), "a " + size + " map");
+  expect_line(lines, "map", source);
 
   // Rows are checked before the grid is allocated: a truncated file may
-  // announce a huge map.
-  constexpr std::size_t kFirstRow = 4;
+  // announce a huge map. Trailing blank lines are not rows: a file that ends
+  // in them is truncated.
+  std::vector<std::string_view> rows;
+  rows.reserve(static_cast<std::size_t>(height));
   for (int y = 0; y < height; ++y) {
-    const std::size_t index = kFirstRow + y;
-    const int line_no = static_cast<int>(index) + 1;
-    if (index >= content_end)
+    const auto row = lines.next();
+    const int line_no = lines.line_no();
+    if (!row || (io_detail::is_blank(*row) && lines.rest_is_blank()))
       throw input_error(source, line_no, "expected row " + std::to_string(y + 1) + " of " +
                                              std::to_string(height) + ", file ends");
-    const std::string_view row = lines[index];
-    if (row.size() != static_cast<std::size_t>(width))
+    if (row->size() != static_cast<std::size_t>(width))
       throw input_error(source, line_no, "row " + std::to_string(y + 1) + " has " +
-                                             std::to_string(row.size()) + " characters, expected width " +
+                                             std::to_string(row->size()) + " characters, expected width " +
                                              std::to_string(width));
+    rows.push_back(*row);
   }
-  for (std::size_t index = kFirstRow + height; index < content_end; ++index)
-    if (!io_detail::is_blank(lines[index]))
-      throw input_error(source, static_cast<int>(index) + 1,
-                        "more rows than the header's height " + std::to_string(height));
+  while (const auto line = lines.next())
+    if (!io_detail::is_blank(*line))
+      throw input_error(source, lines.line_no(), "more rows than the header's height " + std::to_string(height));
   Grid grid(width, height);
   for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) grid.set_blocked(x, y, !is_free_char(lines[kFirstRow + y][x]));
+    for (int x = 0; x < width; ++x) grid.set_blocked(x, y, !is_free_char(rows[y][x]));
   grid.name = io_detail::base_name(source);
   return grid;
 }

@@ -5,12 +5,14 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "taut/core/status.hpp"
+#include "taut/io/memory_limit.hpp"
 
 namespace taut::io_detail {
 
@@ -20,31 +22,54 @@ inline std::string read_text_file(const std::string& path) {
     throw Error(Code::InputError, path + ": cannot open: is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(Code::InputError, path + ": cannot open: " + std::strerror(errno));
+  // The text and what a reader builds from it must fit: refuse before reading.
+  if (const auto size = std::filesystem::file_size(path, ec); !ec) check_memory(path, size, "the file's text");
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw Error(Code::InputError, path + ": cannot read");
   return std::move(text).str();
 }
 
+inline bool is_blank(std::string_view line) {
+  return line.find_first_not_of(" \t\r") == std::string_view::npos;
+}
+
+// The lines of a text one at a time (LF or CRLF, a final newline does not
+// start a line, a UTF-8 byte order mark is dropped), so that a map's header is
+// checked before anything proportional to the file is allocated.
+class LineCursor {
+ public:
+  explicit LineCursor(std::string_view text) : text_(text) {
+    if (text_.substr(0, 3) == "\xEF\xBB\xBF") text_.remove_prefix(3);
+  }
+  // The next line, or nullopt at the end; line_no() is then its number.
+  std::optional<std::string_view> next() {
+    ++line_no_;
+    if (pos_ >= text_.size()) return std::nullopt;
+    std::size_t end = text_.find('\n', pos_);
+    if (end == std::string_view::npos) end = text_.size();
+    std::string_view line = text_.substr(pos_, end - pos_);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    pos_ = end + 1;
+    return line;
+  }
+  int line_no() const { return line_no_; }
+  // True if everything after the current line is blank.
+  bool rest_is_blank() const { return text_.find_first_not_of(" \t\r\n", pos_) == std::string_view::npos; }
+  bool at_end() const { return pos_ >= text_.size(); }
+
+ private:
+  std::string_view text_;
+  std::size_t pos_ = 0;
+  int line_no_ = 0;
+};
+
 // Lines without their terminators; a final newline does not start a line.
 // A UTF-8 byte order mark at the start is dropped.
 inline std::vector<std::string_view> split_lines(std::string_view text) {
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   std::vector<std::string_view> lines;
-  std::size_t begin = 0;
-  while (begin < text.size()) {
-    std::size_t end = text.find('\n', begin);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(begin, end - begin);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    lines.push_back(line);
-    begin = end + 1;
-  }
+  for (LineCursor cursor(text); const auto line = cursor.next();) lines.push_back(*line);
   return lines;
-}
-
-inline bool is_blank(std::string_view line) {
-  return line.find_first_not_of(" \t\r") == std::string_view::npos;
 }
 
 // Whitespace-separated words of a line.
