@@ -1,4 +1,4 @@
-# taut_add_plugin(<name> SOURCES <src>... [LIBRARIES <lib>...] [INSTALL_DIR <dir>])
+# taut_add_plugin(<name> [RESIDENT] SOURCES <src>... [LIBRARIES <lib>...] [INSTALL_DIR <dir>])
 #
 # Builds a taut plugin: a MODULE library named taut_<name>.so (the registry
 # loads only files named taut_*.so), linked against taut::taut, with hidden
@@ -11,8 +11,14 @@
 # module goes to TAUT_PLUGIN_OUTPUT_DIRECTORY if set, else to the current
 # binary folder; INSTALL_DIR adds an install rule (taut's own plugins install
 # to <libdir>/taut/plugins, where the installed taut looks).
+#
+# RESIDENT marks the module -z nodelete: once loaded it stays mapped until the
+# process exits, whatever the registry releases. For plugins that link a
+# library with static registrations on the heap (OctoMap's tree-type factory):
+# unloading that library would lose the pointers with its data segment, which
+# LeakSanitizer rightly reports as a leak, and a reload would register again.
 function(taut_add_plugin name)
-  cmake_parse_arguments(ARG "" "INSTALL_DIR" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "RESIDENT" "INSTALL_DIR" "SOURCES;LIBRARIES" ${ARGN})
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "taut_add_plugin(${name}): no SOURCES")
   endif()
@@ -31,6 +37,9 @@ function(taut_add_plugin name)
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON)
   target_link_options(${target} PRIVATE "LINKER:-z,defs")
+  if(ARG_RESIDENT)
+    target_link_options(${target} PRIVATE "LINKER:-z,nodelete")
+  endif()
   if(TARGET taut_all_plugins)
     add_dependencies(taut_all_plugins ${target})
   endif()

@@ -52,3 +52,4 @@ endforeach()
 
 # tests/sdk: the contract suites, the module check and the install.
 add_subdirectory(sdk)
+add_subdirectory(fuzz)
