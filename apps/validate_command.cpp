@@ -2,6 +2,8 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "validate_compact.hpp"
+#include "taut/io/compact_plan.hpp"
 #include "taut/core/status.hpp"
 #include "taut/core/validator.hpp"
 #include "taut/io/movingai.hpp"
@@ -17,6 +19,7 @@ struct ValidateOptions {
 };
 
 int run_validate(const ValidateOptions& o) {
+  if (is_compact_plan(o.plan)) return validate_compact_command(o.plan, o.map, o.show);
   const PlanFile plan = read_plan_file(o.plan);
   const Grid grid = read_movingai_map(o.map);
   if (plan.width != grid.width() || plan.height != grid.height())

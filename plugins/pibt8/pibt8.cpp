@@ -154,6 +154,9 @@ Status Pibt8Generator::generate(const Problem& problem, DiscretePlan& out, const
     // window, else until every agent is at its goal or the step cap.
     const std::int64_t limit = query.horizon > 0 ? query.horizon : step_cap(grid, longest);
     PriorityValues values = priorities.initial();
+    if (query.waited.size() == query.size())  // priorities carried over between windows
+      for (std::size_t i = 0; i < query.size(); ++i)
+        if (query.starts[i] != query.goals[i]) values[i] += float(query.waited[i]);
     std::vector<std::int32_t> order;
     Configuration next;
     for (std::int64_t step = 0; step < limit; ++step) {

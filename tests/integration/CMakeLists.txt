@@ -18,3 +18,15 @@ if(Python3_Interpreter_FOUND)
     set_tests_properties(IndependentCheck.${map} PROPERTIES TIMEOUT 600)
   endforeach()
 endif()
+
+# taut run: lifelong task streams (tests/integration/run_cli_test.cpp), and one
+# executed run checked by the independent checker.
+taut_add_test(integration_run_cli_test SOURCES run_cli_test.cpp)
+add_dependencies(integration_run_cli_test taut_cli)
+if(Python3_Interpreter_FOUND)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/independent_lifelong.json)
+  add_test(NAME IndependentCheck.lifelong_warehouse
+           COMMAND sh -c "'${PROJECT_BINARY_DIR}/bin/taut' run --map maps/warehouse-20-40-10-2-1.map --agents 80 --tasks random --rate 2 --steps 100 -q --out '${out}' && '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${out}' maps/warehouse-20-40-10-2-1.map"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(IndependentCheck.lifelong_warehouse PROPERTIES TIMEOUT 600)
+endif()

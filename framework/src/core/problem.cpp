@@ -38,6 +38,7 @@ void check_query(const Grid& grid, const Query& q) {
       if (!grid.free(cell))
         throw Error(Code::InputError, who + ": " + what + " " + cell_text(grid, cell) +
                                           " is on an obstacle");
+      if (seen == &seen_goal && q.horizon > 0) continue;  // windows: goals may repeat
       auto [it, fresh] = seen->emplace(cell, i);
       if (!fresh)
         throw Error(Code::InputError, who + ": " + what + " " + cell_text(grid, cell) +

@@ -10,6 +10,8 @@ const char* kind_name(PluginKind k) {
     case PluginKind::Generator: return "generator";
     case PluginKind::Smoother: return "smoother";
     case PluginKind::Resolver: return "resolver";
+    case PluginKind::TaskSource: return "task source";
+    case PluginKind::Assigner: return "task assigner";
   }
   return "unknown";
 }

@@ -4,6 +4,7 @@
 
 #include "builtin_plugins.hpp"
 #include "taut/io/movingai.hpp"
+#include "task_sources.hpp"
 #include "taut/plugin/graph_source.hpp"
 
 namespace taut {
@@ -34,6 +35,9 @@ const PluginDescriptor kMovingAiDescriptor = {
 
 }  // namespace
 
-std::vector<const PluginDescriptor*> builtin_plugin_descriptors() { return {&kMovingAiDescriptor}; }
+std::vector<const PluginDescriptor*> builtin_plugin_descriptors() {
+  return {&kMovingAiDescriptor, &kLorrTaskSourceDescriptor, &kRandomTaskSourceDescriptor,
+          &kTimedTaskSourceDescriptor, &kGreedyAssignerDescriptor};
+}
 
 }  // namespace taut

@@ -10,31 +10,8 @@
 
 namespace taut {
 
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-// Runs one plugin call; turns exceptions into a Status naming the stage.
-template <class F>
-Status guarded(const std::string& stage, const std::string& type, F&& call) {
-  Status st;
-  try {
-    st = call();
-  } catch (const Error& e) {
-    st = Status::error(e.code(), e.what());
-  } catch (const std::bad_alloc&) {
-    st = Status::error(Code::OutOfMemory, "out of memory");
-  } catch (const std::exception& e) {
-    st = Status::error(Code::PluginError, "plugin '" + type + "' threw: " + e.what());
-  } catch (...) {
-    st = Status::error(Code::PluginError, "plugin '" + type + "' threw an unknown exception");
-  }
-  if (!st.ok() && st.stage.empty()) st.stage = stage;
-  return st;
 }
 
 std::string describe_failure(const ValidationReport& v) {
@@ -64,6 +41,8 @@ std::string check_endpoints(const Grid& grid, const Query& q, const std::vector<
   return {};
 }
 
+namespace {
+
 // The generator's contract: configs[0] are the starts, one cell per agent per
 // step, and reached_goals only if the last configuration is the goals.
 std::string check_raw_plan(const Query& q, const DiscretePlan& raw) {
@@ -85,8 +64,9 @@ Pipeline::Pipeline(Pipeline&&) noexcept = default;
 Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
 Pipeline::~Pipeline() = default;
 
-Pipeline Pipeline::from_string(const std::string& toml, const std::string& source, Registry& registry) {
-  return Pipeline(build_pipeline(toml, source, registry));
+Pipeline Pipeline::from_string(const std::string& toml, const std::string& source, Registry& registry,
+                               const std::vector<std::string>& foreign_tables) {
+  return Pipeline(build_pipeline(toml, source, registry, foreign_tables));
 }
 
 Pipeline Pipeline::from_file(const std::string& path, Registry& registry) {

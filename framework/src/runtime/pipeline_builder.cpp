@@ -75,7 +75,8 @@ void configure_stage(Stage& stage, const Params& params, const std::string& leve
 }  // namespace
 
 std::unique_ptr<Pipeline::Impl> build_pipeline(const std::string& text, const std::string& source,
-                                               Registry& registry) {
+                                               Registry& registry,
+                                               const std::vector<std::string>& foreign_tables) {
   auto doc = std::make_shared<toml::table>();
   try {
     *doc = toml::parse(text, source);
@@ -93,6 +94,8 @@ std::unique_ptr<Pipeline::Impl> build_pipeline(const std::string& text, const st
   std::set<std::string> seen;
   for (const auto& [key, node] : *doc) {
     if (key.str() == "pipeline") continue;
+    if (std::find(foreign_tables.begin(), foreign_tables.end(), key.str()) != foreign_tables.end())
+      continue;
     if (std::find(ids.begin(), ids.end(), key.str()) == ids.end())
       config_error(key.source(), source, "[" + std::string(key.str()) +
                                              "] is not a stage; add it to pipeline.stages or remove it");
@@ -112,6 +115,8 @@ std::unique_ptr<Pipeline::Impl> build_pipeline(const std::string& text, const st
       throw Error(Code::PluginError, params.where("type") + ": " + id + ": " +
                                          registry.unknown_type_message(stage.type));
     stage.kind = info->kind;
+    if (static_cast<int>(stage.kind) > static_cast<int>(PluginKind::Resolver))
+      params.fail("type", std::string("a ") + kind_name(stage.kind) + " is not a pipeline stage");
     const int k = static_cast<int>(stage.kind);
     if (k < last_kind || (k == last_kind && k <= static_cast<int>(PluginKind::Generator)))
       params.fail("type", std::string("a ") + kind_name(stage.kind) +

@@ -1,5 +1,6 @@
 #pragma once
 // Inside the framework: the configured stages of a Pipeline.
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,7 +30,36 @@ struct Pipeline::Impl {
 };
 
 // Parses the TOML text and configures every stage (pipeline_builder.cpp).
+// Tables named in `foreign_tables` belong to someone else and are skipped.
 std::unique_ptr<Pipeline::Impl> build_pipeline(const std::string& toml, const std::string& source,
-                                               Registry& registry);
+                                               Registry& registry,
+                                               const std::vector<std::string>& foreign_tables = {});
+
+// Shared by Pipeline::run and Pipeline::run_window (pipeline.cpp).
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0);
+std::string describe_failure(const ValidationReport& v);
+// Starts must stay starts; goals must be reached when `reached_goals`.
+std::string check_endpoints(const Grid& grid, const Query& q, const std::vector<Trajectory>& trajs,
+                            bool reached_goals);
+
+// Runs one plugin call; turns exceptions into a Status naming the stage.
+template <class F>
+Status guarded(const std::string& stage, const std::string& type, F&& call) {
+  Status st;
+  try {
+    st = call();
+  } catch (const Error& e) {
+    st = Status::error(e.code(), e.what());
+  } catch (const std::bad_alloc&) {
+    st = Status::error(Code::OutOfMemory, "out of memory");
+  } catch (const std::exception& e) {
+    st = Status::error(Code::PluginError, "plugin '" + type + "' threw: " + e.what());
+  } catch (...) {
+    st = Status::error(Code::PluginError, "plugin '" + type + "' threw an unknown exception");
+  }
+  if (!st.ok() && st.stage.empty()) st.stage = stage;
+  return st;
+}
 
 }  // namespace taut

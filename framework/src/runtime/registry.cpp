@@ -36,7 +36,7 @@ std::string check_descriptor(const PluginDescriptor& d) {
   if (!d.fingerprint || std::strcmp(d.fingerprint, TAUT_BUILD_FINGERPRINT) != 0)
     return std::string("built as '") + (d.fingerprint ? d.fingerprint : "?") +
            "', this taut is '" TAUT_BUILD_FINGERPRINT "'";
-  if (d.kind < static_cast<int>(PluginKind::Graph) || d.kind > static_cast<int>(PluginKind::Resolver))
+  if (d.kind < static_cast<int>(PluginKind::Graph) || d.kind > kLastPluginKind)
     return "unknown plugin kind " + std::to_string(d.kind);
   if (!d.type_name || !*d.type_name) return "descriptor has no type name";
   if (!d.create) return "descriptor has no create function";

@@ -22,6 +22,10 @@ struct Query {
   int horizon = 0;
   // Time of the first configuration (windows after the first start later).
   double start_time = 0.0;
+  // Optional (lifelong windows): steps agent i has pursued its current goal
+  // so far, so a generator with dynamic priorities (PIBT) carries them over
+  // between windows. Empty, or one entry per agent.
+  std::vector<std::int32_t> waited;
 
   std::size_t size() const { return agents.size(); }
   double max_radius() const;
@@ -34,7 +38,8 @@ struct Problem {
 };
 
 // Checks a query against a grid: sizes agree, starts and goals on free cells,
-// no two starts or two goals share a cell, radii in (0, 0.5). Throws
+// no two starts share a cell, nor two goals unless the query is a window
+// (horizon > 0: lifelong goals may coincide), radii in (0, 0.5). Throws
 // taut::Error(Code::InputError) naming the first offending agent.
 TAUT_API void check_query(const Grid& grid, const Query& query);
 

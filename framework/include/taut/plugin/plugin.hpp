@@ -1,7 +1,8 @@
 #pragma once
 // What every plugin is: a configurable object with an instance id and a
-// logger. The four kinds (graph source, configuration generator, smoother,
-// conflict resolver) derive from Plugin.
+// logger. The pipeline kinds (graph source, configuration generator, smoother,
+// conflict resolver) and the lifelong kinds (task source, task assigner)
+// derive from Plugin.
 #include <memory>
 #include <string>
 
@@ -13,7 +14,11 @@
 
 namespace taut {
 
-enum class PluginKind : int { Graph = 1, Generator = 2, Smoother = 3, Resolver = 4 };
+enum class PluginKind : int {
+  Graph = 1, Generator = 2, Smoother = 3, Resolver = 4,
+  TaskSource = 5, Assigner = 6  // lifelong runs (taut/runtime/runner.hpp)
+};
+inline constexpr int kLastPluginKind = 6;
 TAUT_API const char* kind_name(PluginKind k);
 
 // Handed to configure(): who this instance is and where it logs.

@@ -15,6 +15,7 @@
 // Stage kinds must come in the order graph? generator smoother* resolver*.
 // Stages run in order; the first failure stops the run and names the stage.
 // The validator runs last and a plan that fails it is never reported solved.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -55,8 +56,10 @@ class TAUT_API Pipeline {
   // Parses and configures every stage; throws Error(ConfigError or
   // PluginError) with file:line:col. `registry` must outlive the pipeline.
   static Pipeline from_file(const std::string& path, Registry& registry);
+  // Tables named in `foreign_tables` are left to the caller (the lifelong
+  // config keeps [runner], [tasks] and [assigner] beside the stages).
   static Pipeline from_string(const std::string& toml, const std::string& source,
-                              Registry& registry);
+                              Registry& registry, const std::vector<std::string>& foreign_tables = {});
   Pipeline(Pipeline&&) noexcept;
   Pipeline& operator=(Pipeline&&) noexcept;
   ~Pipeline();
@@ -69,6 +72,17 @@ class TAUT_API Pipeline {
   Grid build_graph(const GraphRequest& request, const Deadline& deadline);
   // Runs generator, smoothers and resolvers on one query, then validates.
   PipelineResult run(const Grid& grid, const Query& query, const Deadline& deadline);
+  // One receding-horizon window (pipeline_window.cpp): the generator plans
+  // query.horizon (> 0) steps, the first `commit` (1..horizon) of them are
+  // kept and only those are smoothed, repaired and validated. The
+  // trajectories start at query.start_time on the starts' cell centres and
+  // end on the centres of raw.configs.back() (raw is cut to commit steps);
+  // `solved` means the committed window validated. Goals may repeat.
+  // `cut`, if given, sees the generator's plan and may shorten the commit
+  // (it returns 1..commit), e.g. to replan as soon as a goal changes.
+  PipelineResult run_window(const Grid& grid, const Query& query, int commit,
+                            const Deadline& deadline,
+                            const std::function<int(const DiscretePlan&)>& cut = {});
 
   struct Impl;
 

@@ -1,0 +1,188 @@
+#include "run_report.hpp"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "taut/core/status.hpp"
+
+namespace taut::cli {
+
+namespace {
+
+double percentile(std::vector<float> v, double q) {
+  if (v.empty()) return 0.0;
+  const std::size_t k = std::min(v.size() - 1, std::size_t(std::ceil(q * double(v.size()))) - (q > 0));
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+  return v[k];
+}
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;
+}
+
+}  // namespace
+
+RunReport::RunReport(std::unique_ptr<CompactPlanWriter> plan, const std::string& csv_path,
+                     std::int64_t steps, bool quiet)
+    : plan_(std::move(plan)), csv_path_(csv_path), steps_(steps), quiet_(quiet), tty_(::isatty(2) != 0) {
+  if (!csv_path_.empty()) {
+    const std::filesystem::path t(csv_path_);
+    csv_temp_ = ((t.has_parent_path() ? t.parent_path() : ".") /
+                 ("." + t.filename().string() + ".tmp." + std::to_string(::getpid())))
+                    .string();
+    csv_ = std::fopen(csv_temp_.c_str(), "w");
+    if (!csv_) throw Error(Code::InputError, csv_path_ + ": cannot write: " + std::strerror(errno));
+    std::fputs("step,tasks_finished,errands_finished,planning_ms,idle,stalled\n", csv_);
+  }
+  step_ms_.reserve(std::size_t(steps));
+  step_tasks_.reserve(std::size_t(steps));
+}
+
+RunReport::~RunReport() {
+  if (csv_) {
+    std::fclose(csv_);
+    std::remove(csv_temp_.c_str());
+  }
+}
+
+void RunReport::on_window(const ExecutedWindow& w) {
+  if (plan_) plan_->add_window(double(w.first_step), *w.trajectories);
+}
+
+void RunReport::on_step(const StepRecord& r) {
+  step_ms_.push_back(float(r.planning_ms));
+  step_tasks_.push_back(r.tasks_finished);
+  finished_ += r.tasks_finished;
+  if (csv_)
+    std::fprintf(csv_, "%lld,%d,%d,%.4f,%d,%d\n", static_cast<long long>(r.step), r.tasks_finished,
+                 r.errands_finished, r.planning_ms, r.idle, r.stalled);
+  if (quiet_) return;
+  const std::int64_t done = r.step + 1;
+  double ms = 0.0;
+  for (float m : step_ms_) ms += m;
+  ms /= double(step_ms_.size());
+  const double rate = double(finished_) / double(done);
+  if (tty_) {
+    if (done % 10 != 0 && done != steps_) return;
+    const int width = 30, fill = int(width * done / std::max<std::int64_t>(1, steps_));
+    std::fprintf(stderr, "\r[%s%s] step %lld/%lld  tasks %lld  %.2f/step  %.1f ms/step ",
+                 std::string(std::size_t(fill), '#').c_str(), std::string(std::size_t(width - fill), '.').c_str(),
+                 static_cast<long long>(done), static_cast<long long>(steps_), static_cast<long long>(finished_),
+                 rate, ms);
+    if (done == steps_) std::fputc('\n', stderr);
+  } else {
+    const std::int64_t every = std::max<std::int64_t>(100, steps_ / 20);
+    if (done / every == last_line_ && done != steps_) return;
+    last_line_ = done / every;
+    std::fprintf(stderr, "step %lld/%lld: %lld tasks finished, %.2f tasks/step, %.1f ms/step\n",
+                 static_cast<long long>(done), static_cast<long long>(steps_), static_cast<long long>(finished_),
+                 rate, ms);
+  }
+}
+
+Stats RunReport::summary(const RunStats& s, std::size_t agents) const {
+  Stats out;
+  const double steps = double(std::max<std::int64_t>(1, s.steps));
+  out["agents"] = double(agents);
+  out["steps"] = double(s.steps);
+  out["tasks_released"] = double(s.tasks_released);
+  out["tasks_finished"] = double(s.tasks_finished);
+  out["errands_finished"] = double(s.errands_finished);
+  out["tasks_per_step"] = double(s.tasks_finished) / steps;
+  out["replans"] = double(s.replans);
+  out["stalls"] = double(s.stalls);
+  out["reassignments"] = double(s.reassignments);
+  out["parking_moves"] = double(s.parking_moves);
+  out["planning_ms_mean"] = s.planning_ms / steps;
+  out["planning_ms_p50"] = percentile(step_ms_, 0.5);
+  out["planning_ms_p99"] = percentile(step_ms_, 0.99);
+  out["planning_ms_max"] = step_ms_.empty() ? 0.0 : *std::max_element(step_ms_.begin(), step_ms_.end());
+  out["runner_tables_built"] = double(s.runner_tables_built);
+  out["runner_tables_reused"] = double(s.runner_tables_reused);
+  for (const char* k : {"distance_tables", "distance_tables_reused"})
+    if (auto it = s.stage_totals.find(k); it != s.stage_totals.end()) out[std::string("generator_") + k] = it->second;
+  if (auto it = s.stage_totals.find("conflicts_found"); it != s.stage_totals.end()) out["conflicts_repaired"] = it->second;
+  out["collisions"] = 0.0;  // every window validated before it was written
+  // No collapse: tasks per step over the last 500 steps against the best
+  // 500-step window.
+  const std::size_t span = std::min<std::size_t>(500, step_tasks_.size());
+  if (span > 0) {
+    double sum = 0.0, best = 0.0;
+    for (std::size_t k = 0; k < step_tasks_.size(); ++k) {
+      sum += step_tasks_[k];
+      if (k >= span) sum -= step_tasks_[k - span];
+      if (k + 1 >= span) best = std::max(best, sum);
+    }
+    out["tasks_per_step_last_500"] = sum / double(span);
+    out["tasks_per_step_best_500"] = best / double(span);
+    out["no_collapse_ratio"] = best > 0.0 ? sum / best : 1.0;
+  }
+  out["peak_memory_mb"] = peak_rss_mb();
+  return out;
+}
+
+std::string RunReport::text(const Stats& m, const RunStats& s) const {
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(2);
+  auto whole = [&](const char* k) { return static_cast<long long>(m.at(k)); };
+  os << "run: " << whole("steps") << " steps, " << whole("agents") << " agents; tasks finished "
+     << whole("tasks_finished") << " (" << m.at("tasks_per_step") << " per step), errands "
+     << whole("errands_finished") << "\nplanning ms per step: mean " << m.at("planning_ms_mean") << ", p50 "
+     << m.at("planning_ms_p50") << ", p99 " << m.at("planning_ms_p99") << ", max " << m.at("planning_ms_max")
+     << " (";
+  bool first = true;
+  for (const auto& [stage, ms] : s.stage_ms) {
+    os << (first ? "" : ", ") << stage << " " << ms / std::max(1.0, m.at("steps"));
+    first = false;
+  }
+  os << ")\nreplans " << s.replans << ", stalls " << s.stalls << ", reassignments " << s.reassignments
+     << ", parking moves " << s.parking_moves << ", distance tables built/reused: generator "
+     << static_cast<long long>(m.count("generator_distance_tables") ? m.at("generator_distance_tables") : 0.0)
+     << "/"
+     << static_cast<long long>(m.count("generator_distance_tables_reused") ? m.at("generator_distance_tables_reused")
+                                                                            : 0.0)
+     << ", runner " << s.runner_tables_built << "/" << s.runner_tables_reused << "\n";
+  if (m.count("no_collapse_ratio"))
+    os << "tasks per step: last 500 steps " << m.at("tasks_per_step_last_500") << ", best 500-step window "
+       << m.at("tasks_per_step_best_500") << ", ratio " << m.at("no_collapse_ratio") << "\n";
+  os << "tasks per 100 steps:";
+  for (std::size_t k = 0; k < step_tasks_.size(); k += 100) {
+    int sum = 0;
+    for (std::size_t j = k; j < std::min(step_tasks_.size(), k + 100); ++j) sum += step_tasks_[j];
+    os << ' ' << sum;
+  }
+  os << "\npeak memory " << m.at("peak_memory_mb") << " MB, collisions 0 (every window validated)";
+  return os.str();
+}
+
+void RunReport::finish(const Stats& summary) {
+  if (csv_) {
+    const bool ok = std::fflush(csv_) == 0;
+    std::fclose(csv_);
+    csv_ = nullptr;
+    if (!ok || std::rename(csv_temp_.c_str(), csv_path_.c_str()) != 0) {
+      std::remove(csv_temp_.c_str());
+      throw Error(Code::InputError, csv_path_ + ": cannot write");
+    }
+  }
+  if (plan_) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::object();
+    j["solved"] = true;
+    for (const auto& [k, v] : summary) j[k] = v;
+    plan_->finish(j.dump());
+  }
+}
+
+}  // namespace taut::cli

@@ -1,0 +1,42 @@
+#pragma once
+// taut run's observer: writes each executed window to the plan output and a
+// CSV row per step, keeps the per-step numbers the summary needs (a few
+// numbers per step, never the trajectories), and shows progress.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "taut/io/compact_plan.hpp"
+#include "taut/runtime/runner.hpp"
+
+namespace taut::cli {
+
+class RunReport : public RunObserver {
+ public:
+  RunReport(std::unique_ptr<CompactPlanWriter> plan, const std::string& csv_path, std::int64_t steps,
+            bool quiet);
+  ~RunReport() override;
+
+  void on_window(const ExecutedWindow& w) override;
+  void on_step(const StepRecord& r) override;
+
+  // Summary numbers (plan-file stats: numbers only) and the printed summary.
+  Stats summary(const RunStats& s, std::size_t agents) const;
+  std::string text(const Stats& summary, const RunStats& s) const;
+  // Finishes the outputs (atomic renames); the CSV and the plan.
+  void finish(const Stats& summary);
+
+ private:
+  std::unique_ptr<CompactPlanWriter> plan_;
+  std::string csv_path_, csv_temp_;
+  std::FILE* csv_ = nullptr;
+  std::int64_t steps_ = 0;
+  bool quiet_ = false, tty_ = false;
+  std::vector<float> step_ms_;
+  std::vector<std::int32_t> step_tasks_;
+  std::int64_t finished_ = 0;
+  std::int64_t last_line_ = -1;
+};
+
+}  // namespace taut::cli

@@ -1,0 +1,10 @@
+#pragma once
+// taut validate on a compact plan file (taut run's output for large runs):
+// checked window by window with the exact validator.
+#include <string>
+
+namespace taut::cli {
+
+int validate_compact_command(const std::string& plan, const std::string& map, int show);
+
+}  // namespace taut::cli

@@ -1,0 +1,37 @@
+#pragma once
+// Task source: feeds the receding-horizon runner the tasks that arrive while
+// the robots move (a LoRR task file, a random stream, a warehouse system).
+// Load a custom one like any plugin: `[tasks] type = "my_source"` in the
+// lifelong config, TAUT_REGISTER_PLUGIN(MySource, "my_source", "...").
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "taut/core/grid.hpp"
+#include "taut/core/status.hpp"
+#include "taut/plugin/plugin.hpp"
+#include "taut/plugin/task.hpp"
+
+namespace taut {
+
+struct TaskSourceContext {
+  const Grid* grid = nullptr;
+  std::string map_path;     // the map file the grid came from, if any
+  std::size_t agents = 0;   // team size
+  std::uint64_t seed = 0;   // the run's seed
+};
+
+class TAUT_API TaskSource : public Plugin {
+ public:
+  static constexpr PluginKind kKind = PluginKind::TaskSource;
+  // Called once before the first release(). Errors: InputError (file:line).
+  virtual Status start(const TaskSourceContext& context) = 0;
+  // Appends the tasks released at `step` (steps count from 0) to `out`.
+  // `finished` is how many tasks were finished since the previous call;
+  // `open` how many released tasks are not finished yet. Task ids need not
+  // be set: the runner numbers tasks in release order.
+  virtual Status release(std::int64_t step, std::size_t finished, std::size_t open,
+                         std::vector<Task>& out) = 0;
+};
+
+}  // namespace taut

@@ -1,0 +1,52 @@
+#pragma once
+// Inside the runner: the released tasks not finished yet, who serves which,
+// and how far each task has come (its next errand).
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "taut/plugin/task.hpp"
+
+namespace taut {
+
+class TaskBoard {
+ public:
+  explicit TaskBoard(std::size_t agents) : task_of_(agents, -1) {}
+
+  // Numbers the task (release order) and keeps it; false if it has no errand.
+  void add(Task task);
+  // Agent `agent` stands on `cell`: advances its task if that is its next
+  // errand (repeatedly, for errands on the same cell). Adds to the counts.
+  void arrive(std::int32_t agent, CellId cell, int& errands, int& tasks);
+
+  bool has_task(std::int32_t agent) const { return task_of_[agent] >= 0; }
+  bool busy(std::int32_t agent) const;  // serving a started task
+  CellId goal(std::int32_t agent) const;  // its next errand, or kNoCell
+  std::size_t open() const { return tasks_.size(); }
+  std::size_t unassigned() const { return unassigned_; }
+
+  // Tasks not started yet, oldest first, and their agents (or -1).
+  void unstarted(std::vector<const Task*>& tasks, std::vector<std::int32_t>& agents) const;
+  // Applies an assignment of the tasks unstarted() listed; returns how many
+  // tasks changed agent (reassignments, not first assignments).
+  std::int64_t apply(const std::vector<const Task*>& tasks, const std::vector<std::int32_t>& agents);
+  // Agents whose task changed in the last apply() (to recompute goals).
+  const std::vector<std::int32_t>& changed() const { return changed_; }
+
+ private:
+  struct Entry {
+    Task task;
+    std::int32_t agent = -1;
+    std::size_t next = 0;  // index of the next errand
+  };
+  void compact();
+
+  std::unordered_map<std::int64_t, Entry> tasks_;
+  std::vector<std::int64_t> order_;  // ids of unstarted tasks, oldest first (may hold stale ids)
+  std::vector<std::int64_t> task_of_;  // agent -> task id or -1
+  std::vector<std::int32_t> changed_;
+  std::int64_t next_id_ = 0;
+  std::size_t unassigned_ = 0;
+};
+
+}  // namespace taut

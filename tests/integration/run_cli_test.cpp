@@ -1,0 +1,191 @@
+// taut run end to end: the bundled LoRR problem, random and timed task
+// streams, compact and JSON outputs that taut validate accepts, Ctrl-C, and
+// every bad input of the lifelong formats: one line naming file:line, exit 30
+// (31 for the config), nothing written.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int code;
+  std::string output;
+};
+
+CliRun taut(const std::string& args) {
+  const std::string cmd = std::string(TAUT_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+class RunCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("taut_run_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string tmp(const std::string& name) const { return (dir_ / name).string(); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(tmp(name)) << text;
+    return tmp(name);
+  }
+  // A LoRR problem on the 14 x 6 rooms map; `field` replaces one line.
+  std::string problem(const std::string& agents, const std::string& tasks, const std::string& extra = "") {
+    write("a.agents", agents);
+    write("t.tasks", tasks);
+    return write("p.json", "{\n\"mapFile\": \"" + fs::absolute(kMap).string() +
+                               "\",\n\"agentFile\": \"a.agents\",\n\"taskFile\": \"t.tasks\",\n" +
+                               (extra.empty() ? "\"teamSize\": 2,\n" : extra) + "\"numTasksReveal\": 1.5\n}\n");
+  }
+  // One line naming `where`, the code, and no output files.
+  void expect_clean_failure(const CliRun& r, int code, const std::string& where) {
+    EXPECT_EQ(r.code, code) << r.output;
+    EXPECT_NE(r.output.find(where), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_FALSE(fs::exists(tmp("out.json")));
+    EXPECT_FALSE(fs::exists(tmp("steps.csv")));
+    for (const auto& e : fs::directory_iterator(dir_))
+      EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  }
+  std::string outputs() const { return " --out " + tmp("out.json") + " --csv " + tmp("steps.csv") + " -q"; }
+  const std::string kMap = "tests/fixtures/run/rooms-14x6.map";
+  fs::path dir_;
+};
+
+TEST_F(RunCli, BundledProblemRunsAndValidates) {
+  const CliRun r = taut("run --steps 120 --out " + tmp("out.json") + " --csv " + tmp("steps.csv"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("tasks finished"), std::string::npos);
+  const CliRun v = taut("validate " + tmp("out.json") + " --map maps/random-32-32-20.map");
+  EXPECT_EQ(v.code, 0) << v.output;
+  std::ifstream csv(tmp("steps.csv"));
+  int lines = 0;
+  for (std::string l; std::getline(csv, l);) ++lines;
+  EXPECT_EQ(lines, 121);
+}
+
+TEST_F(RunCli, CompactOutputValidatesAndAJointGapIsCaught) {
+  const CliRun r = taut("run --map maps/warehouse-20-40-10-2-1.map --agents 50 --tasks random --rate 2 "
+                        "--errands 3 --steps 80 -q --out " + tmp("run.tpc"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const CliRun v = taut("validate " + tmp("run.tpc") + " --map maps/warehouse-20-40-10-2-1.map");
+  EXPECT_EQ(v.code, 0) << v.output;
+  EXPECT_NE(v.output.find("windows"), std::string::npos) << v.output;
+  // Cut the file short: refused as an input error, not reported valid.
+  const auto size = fs::file_size(tmp("run.tpc"));
+  fs::resize_file(tmp("run.tpc"), size / 2);
+  EXPECT_EQ(taut("validate " + tmp("run.tpc") + " --map maps/warehouse-20-40-10-2-1.map").code, 30);
+}
+
+TEST_F(RunCli, TimedTaskFileIsServed) {
+  const std::string tasks = write("timed.txt", "# step errands\n0 13,0\n7 0,4 7,0\n13 1,2\n");
+  const CliRun r = taut("run --map " + kMap + " --agents 3 --tasks " + tasks + " --steps 60 --out " + tmp("out.json"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("tasks finished 3 "), std::string::npos) << r.output;
+}
+
+TEST_F(RunCli, CtrlCStopsAtAWindowWritesWhatRanAndExits21) {
+  const std::string out = tmp("out.tpc");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl(TAUT_CLI, TAUT_CLI, "run", "--map", "maps/Berlin_1_256.map", "--agents", "300", "--tasks", "random",
+          "--rate", "5", "--steps", "100000", "-q", "--out", out.c_str(), (char*)nullptr);
+    _exit(127);
+  }
+  // Wait for the first windows (the output's temporary file grows), then interrupt.
+  for (int i = 0; i < 600; ++i) {
+    bool started = false;
+    for (const auto& e : fs::directory_iterator(dir_)) started |= fs::file_size(e.path()) > 20000;
+    if (started) break;
+    usleep(100000);
+  }
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 21);
+  EXPECT_EQ(taut("validate " + out + " --map maps/Berlin_1_256.map").code, 0);
+}
+
+TEST_F(RunCli, LorrMissingField) {
+  write("a.agents", "1\n0\n");
+  write("t.tasks", "1\n5\n");
+  const std::string p = write("p.json", "{\n\"mapFile\": \"x.map\",\n\"agentFile\": \"a.agents\",\n\"teamSize\": 1,\n"
+                                        "\"numTasksReveal\": 1.5\n}\n");
+  expect_clean_failure(taut("run --problem " + p + outputs()), 30, "p.json:1: missing field \"taskFile\"");
+}
+
+TEST_F(RunCli, LorrWrongType) {
+  const std::string p = problem("2\n0\n1\n", "1\n5\n", "\"teamSize\": \"two\",\n");
+  expect_clean_failure(taut("run --problem " + p + outputs()), 30, "p.json:5: field \"teamSize\" must be an integer");
+}
+
+TEST_F(RunCli, AgentCountDisagreesWithLines) {
+  expect_clean_failure(taut("run --problem " + problem("3\n0\n1\n", "1\n5\n") + outputs()), 30,
+                       "a.agents:3: the file declares 3 agents but lists 2");
+}
+
+TEST_F(RunCli, LocationOutOfRange) {
+  expect_clean_failure(taut("run --problem " + problem("2\n0\n84\n", "1\n5\n") + outputs()), 30,
+                       "a.agents:3: location 84 is outside the 14x6 map");
+}
+
+TEST_F(RunCli, LocationOnObstacle) {
+  expect_clean_failure(taut("run --problem " + problem("2\n0\n1\n", "2\n5\n3,16\n") + outputs()), 30,
+                       "t.tasks:3: location 16 (column 2, row 1) is on an obstacle");
+}
+
+TEST_F(RunCli, TwoAgentsOnOneCell) {
+  expect_clean_failure(taut("run --problem " + problem("2\n0\n0\n", "1\n5\n") + outputs()), 30,
+                       "a.agents:3: two agents start on location 0 (also line 2)");
+}
+
+TEST_F(RunCli, TaskWithNoErrands) {
+  expect_clean_failure(taut("run --problem " + problem("2\n0\n1\n", "2\n5\n,\n") + outputs()), 30,
+                       "t.tasks:3: a task with no errands");
+  const std::string timed = write("timed.txt", "0 1,0\n4\n");
+  expect_clean_failure(taut("run --map " + kMap + " --agents 2 --tasks " + timed + outputs()), 30,
+                       "timed.txt:2: a task with no errands");
+}
+
+TEST_F(RunCli, EmptyTaskFile) {
+  expect_clean_failure(taut("run --problem " + problem("2\n0\n1\n", "") + outputs()), 30,
+                       "t.tasks:1: empty file");
+  const std::string timed = write("timed.txt", "# nothing\n");
+  expect_clean_failure(taut("run --map " + kMap + " --agents 2 --tasks " + timed + outputs()), 30,
+                       "timed.txt:1: the task file lists no task");
+}
+
+TEST_F(RunCli, NegativeRate) {
+  expect_clean_failure(taut("run --map " + kMap + " --agents 2 --tasks random --rate -1" + outputs()), 30,
+                       "--rate -1");
+  const std::string cfg = write("neg.toml", "[tasks]\ntype = \"random\"\nrate = -2.0\n"
+                                            "[pipeline]\nstages = [\"generator\"]\n[generator]\ntype = \"pibt8\"\n");
+  expect_clean_failure(taut("run --config " + cfg + " --map " + kMap + " --agents 2 --tasks random" + outputs()), 31,
+                       "neg.toml:3:");
+}
+
+TEST_F(RunCli, ReplanEveryLongerThanWindow) {
+  const std::string cfg = write("bad.toml", "[runner]\nwindow = 3\nreplan_every = 4\n[tasks]\ntype = \"random\"\n"
+                                            "[pipeline]\nstages = [\"generator\"]\n[generator]\ntype = \"pibt8\"\n");
+  expect_clean_failure(taut("run --config " + cfg + " --map " + kMap + " --agents 2 --tasks random" + outputs()), 31,
+                       "bad.toml:3:");
+}
+
+}  // namespace
