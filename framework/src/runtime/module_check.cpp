@@ -72,7 +72,7 @@ FingerprintCheck check_descriptor(const PluginDescriptor& d) {
     if (value(mine, f.key) != value(them, f.key))
       c.notes.push_back(std::string(f.key) + " " + value(them, f.key) + " differs from this taut's " +
                         value(mine, f.key) + ", which is fine: " + f.meaning);
-  if (d.kind < static_cast<int>(PluginKind::Graph) || d.kind > static_cast<int>(PluginKind::Resolver))
+  if (d.kind < static_cast<int>(PluginKind::Graph) || d.kind > kLastPluginKind)
     c.refusal = "unknown plugin kind " + std::to_string(d.kind);
   else if (!d.type_name || !*d.type_name)
     c.refusal = "descriptor has no type name";
