@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   taut::cli::add_validate_command(app, exit_code);
   taut::cli::add_plugins_command(app, exit_code);
   taut::cli::add_slice_command(app, exit_code);
+  taut::cli::add_bench_command(app, exit_code);
+  taut::cli::add_report_command(app, exit_code);
   app.footer(
       "Exit codes: 0 solved; 10 no solution, 11 invalid plan; 20 time limit, 21 cancelled, 22 out of "
       "memory; 30 input, 31 config, 32 plugin, 33 usage, 39 internal error.");

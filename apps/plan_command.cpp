@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "config_locator.hpp"
+#include "keep_invalid.hpp"
 #include "taut/io/instance.hpp"
 #include "taut/io/movingai.hpp"
 #include "taut/io/plan_file.hpp"
@@ -23,6 +24,7 @@ struct PlanOptions {
   std::optional<double> time_limit;
   std::uint64_t seed = 0;
   bool quiet = false;
+  bool keep_invalid = false;
 };
 
 PlanFile to_plan_file(const Grid& grid, const Query& q, const PipelineResult& r) {
@@ -80,6 +82,8 @@ int run_plan(const PlanOptions& o) {
   const PipelineResult r = pipeline.run(grid, q, deadline);
   const bool plan_usable = r.status.ok() || r.status.code == Code::NoSolution;
   if (plan_usable && !o.out.empty()) write_plan_file(to_plan_file(grid, q, r), o.out);
+  if (o.keep_invalid && r.status.code == Code::InvalidPlan && !o.out.empty())
+    write_invalid_plan(to_plan_file(grid, q, r), r.validation, o.out);
   if (plan_usable && !o.quiet) std::cout << summary(q, r) << '\n';
   if (!r.status.ok()) return report_error(static_cast<int>(r.status.code), r.status.describe());
   return 0;
@@ -100,6 +104,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--time-limit", o->time_limit, "seconds for the whole run (default: the pipeline's)");
   cmd->add_option("--out", o->out, "write the plan file (JSON) here");
   cmd->add_flag("--quiet,-q", o->quiet, "print nothing on success");
+  cmd->add_flag("--keep-invalid", o->keep_invalid, "write a plan that fails validation too (exit 11)");
   cmd->callback([o, &exit_code] { exit_code = run_plan(*o); });
 }
 

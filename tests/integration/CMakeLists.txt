@@ -18,3 +18,8 @@ if(Python3_Interpreter_FOUND)
     set_tests_properties(IndependentCheck.${map} PROPERTIES TIMEOUT 600)
   endforeach()
 endif()
+
+# taut bench / report / plan --keep-invalid end to end (mock plugins crash and hang).
+taut_add_test(integration_bench_test SOURCES bench_cli_test.cpp
+              LIBRARIES nlohmann_json::nlohmann_json taut_test_support)
+add_dependencies(integration_bench_test taut_cli)

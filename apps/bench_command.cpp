@@ -1,0 +1,214 @@
+// taut bench: a sweep of `taut plan` runs, each its own child process, a few
+// at a time, one CSV row per run; resumable, shardable, mergeable.
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "child_process.hpp"
+#include "commands.hpp"
+#include "interrupt.hpp"
+#include "progress.hpp"
+#include "results_csv.hpp"
+#include "run_row.hpp"
+#include "sweep.hpp"
+#include "taut/core/status.hpp"
+
+namespace taut::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct BenchOptions {
+  std::string sweep_file, map, out, shard, plans_dir;
+  std::vector<std::string> scens, configs, merge;
+  std::vector<int> agents;
+  std::vector<std::uint64_t> seeds;
+  std::optional<int> jobs;
+  std::optional<double> time_limit, kill_after;
+  bool dry_run = false;
+};
+
+int usage(const std::string& message) { return report_error(static_cast<int>(Code::UsageError), "bench: " + message); }
+
+Sweep sweep_from(const BenchOptions& o) {
+  Sweep s;
+  if (!o.sweep_file.empty()) {
+    s = read_sweep_file(o.sweep_file);
+    if (!o.map.empty() || !o.scens.empty())
+      throw Error(Code::UsageError, "bench: give a sweep file or --map/--scen, not both");
+  } else {
+    if (o.map.empty() || o.scens.empty() || o.agents.empty())
+      throw Error(Code::UsageError, "bench: give a sweep file, or --map M --scen S --agents N,... (see --help)");
+    s.instances.push_back({o.map, o.scens, {}});
+    s.configs.push_back(resolve_config("default", ""));
+  }
+  if (!o.configs.empty()) {
+    s.configs.clear();
+    for (const std::string& c : o.configs) s.configs.push_back(resolve_config(c, ""));
+  }
+  if (!o.agents.empty()) {
+    s.agents = o.agents;
+    for (SweepInstance& i : s.instances) i.agents.clear();
+  }
+  if (!o.seeds.empty()) s.seeds = o.seeds;
+  if (o.time_limit) s.time_limit = o.time_limit;
+  if (o.jobs) s.jobs = o.jobs;
+  return s;
+}
+
+// Every input file must exist before anything runs: a typo costs no sweep.
+void check_inputs(const std::vector<Run>& runs) {
+  std::map<std::string, const char*> files;
+  for (const Run& r : runs) files.emplace(r.map_path, "map"), files.emplace(r.scen_path, "scenario"),
+      files.emplace(r.config_path, "config");
+  for (const auto& [path, what] : files)
+    if (!fs::is_regular_file(path)) throw Error(Code::InputError, path + ": no such " + std::string(what) + " file");
+}
+
+std::string self_exe() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw Error(Code::InternalError, "bench: cannot find its own executable: " + ec.message());
+  return p.string();
+}
+
+std::string make_temp_dir() {
+  const char* base = std::getenv("TMPDIR");
+  std::string pattern = std::string(base && *base ? base : "/tmp") + "/taut-bench-XXXXXX";
+  if (!::mkdtemp(pattern.data())) throw Error(Code::InternalError, "bench: cannot make a temporary folder");
+  return pattern;
+}
+
+std::string file_name(const RunKey& k) {
+  return k.scenario + "_" + std::to_string(k.agents) + "_" + k.config + "_" + std::to_string(k.seed) + ".json";
+}
+
+int run_merge(const BenchOptions& o) {
+  if (o.out.empty()) return usage("--merge needs --out all.csv");
+  std::size_t dups = 0;
+  const std::vector<ResultRow> rows = merge_results(o.merge, dups);
+  write_results(o.out, rows);
+  std::cerr << "bench: merged " << o.merge.size() << " file(s): " << rows.size() << " rows, " << dups
+            << " duplicate(s) dropped -> " << o.out << '\n';
+  return 0;
+}
+
+int run_bench(const BenchOptions& o) {
+  if (!o.merge.empty()) return run_merge(o);
+  const Sweep sweep = sweep_from(o);
+  const int jobs = sweep.jobs.value_or(1);
+  if (jobs < 1) return usage("--jobs must be >= 1");
+  std::vector<Run> runs = sweep.runs();
+  if (!o.shard.empty()) runs = select_shard(runs, parse_shard(o.shard));
+  check_inputs(runs);
+  if (o.dry_run) {
+    for (const Run& r : runs) std::cout << r.key.describe() << '\n';
+    return 0;
+  }
+  if (o.out.empty()) return usage("--out results.csv is required");
+  ResultsFile results(o.out);
+  std::vector<Run> todo;
+  for (const Run& r : runs)
+    if (!results.has(r.key)) todo.push_back(r);
+  if (todo.size() < runs.size())
+    std::cerr << "bench: " << runs.size() - todo.size() << " of " << runs.size() << " runs already in " << o.out
+              << ", skipped\n";
+  if (!o.plans_dir.empty()) fs::create_directories(o.plans_dir);
+
+  const double limit = sweep.time_limit.value_or(60.0);
+  const double kill_after = o.kill_after.value_or(2.0 * limit + 10.0);
+  const std::string exe = self_exe();
+  const std::string tmp = make_temp_dir();
+  const std::atomic<bool>* cancel = interrupt_flag();
+  Progress progress("bench", todo.size());
+  std::size_t next = 0, failed = 0, written = 0;
+  bool cancelled = false;
+  {
+    ChildSet children;
+    while (true) {
+      if (!cancelled && cancel->load()) {
+        cancelled = true;
+        children.signal_all(SIGTERM);  // each stops at its next deadline check and exits 21
+        children.kill_all_after(5.0);  // or is killed
+      }
+      while (!cancelled && next < todo.size() && children.running() < static_cast<std::size_t>(jobs)) {
+        const Run& r = todo[next];
+        const std::string base = tmp + "/" + std::to_string(next);
+        std::vector<std::string> argv{exe, "plan", "--map", r.map_path, "--scen", r.scen_path, "--agents",
+                                      std::to_string(r.key.agents), "--config", r.config_path, "--seed",
+                                      std::to_string(r.key.seed), "--keep-invalid", "--quiet", "--out",
+                                      base + ".json"};
+        if (sweep.time_limit) argv.insert(argv.end(), {"--time-limit", std::to_string(*sweep.time_limit)});
+        children.spawn(static_cast<int>(next), argv, base + ".log", kill_after);
+        ++next;
+      }
+      if (children.running() == 0) break;
+      for (const ChildExit& e : children.wait(std::chrono::milliseconds(250))) {
+        const Run& r = todo[static_cast<std::size_t>(e.id)];
+        const std::string base = tmp + "/" + std::to_string(e.id);
+        const ResultRow row = make_row(r, e, base + ".json", base + ".log");
+        const std::string& status = row.get("status");
+        // A run stopped by Ctrl-C is not a result: the next sweep redoes it.
+        const bool stopped = cancelled && (status == "cancelled" || status == "crashed" || status == "timeout");
+        if (!stopped) {
+          results.append(row);
+          ++written;
+          const bool bad = status == "timeout" || status == "crashed" || status == "error";
+          failed += bad;
+          progress.finished(bad, r.key.describe() + ": " + status + " " + row.get("wall_ms") + " ms" +
+                                     (row.get("message").empty() ? "" : " (" + row.get("message") + ")"));
+          if (!o.plans_dir.empty() && fs::exists(base + ".json")) {
+            std::error_code ec;
+            fs::rename(base + ".json", fs::path(o.plans_dir) / file_name(r.key), ec);
+            if (ec) fs::copy_file(base + ".json", fs::path(o.plans_dir) / file_name(r.key),
+                                  fs::copy_options::overwrite_existing, ec);
+          }
+        }
+        std::error_code ec;
+        fs::remove(base + ".json", ec);
+        fs::remove(base + ".log", ec);
+      }
+      progress.tick();
+    }
+  }
+  progress.done();
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  std::cerr << "bench: " << written << " run(s) written to " << o.out << ", " << failed
+            << " failed (timeout, crash or error)";
+  if (cancelled) std::cerr << "; cancelled with " << todo.size() - written << " run(s) left (run the same command to resume)";
+  std::cerr << '\n';
+  return cancelled ? static_cast<int>(Code::Cancelled) : 0;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Run a sweep of taut plan runs (maps x scenarios x agents x configs x seeds) into a CSV");
+  cmd->add_option("sweep", o->sweep_file, "sweep TOML file (see configs/bench/); or use --map/--scen/--agents");
+  cmd->add_option("--map", o->map, "MovingAI .map file");
+  cmd->add_option("--scen", o->scens, "MovingAI .scen file(s) for --map")->delimiter(',');
+  cmd->add_option("--agents", o->agents, "agent counts, e.g. 10,20,50")->delimiter(',');
+  cmd->add_option("--config", o->configs, "pipeline(s): a bundled name (default, raw, ...) or a .toml path")
+      ->delimiter(',');
+  cmd->add_option("--seeds", o->seeds, "seeds, e.g. 0,1,2 (default 0)")->delimiter(',');
+  cmd->add_option("--jobs,-j", o->jobs, "runs at a time (default: the sweep file's, else 1)");
+  cmd->add_option("--time-limit", o->time_limit, "seconds per run (default: each config's own)");
+  cmd->add_option("--kill-after", o->kill_after,
+                  "kill a run after this many seconds (default: 2 x time limit + 10; the row says timeout)");
+  cmd->add_option("--out,-o", o->out, "results CSV: created, or resumed (its runs are skipped)");
+  cmd->add_option("--shard", o->shard, "K/N: only every N-th run starting at run K (0 <= K < N)");
+  cmd->add_option("--plans", o->plans_dir, "keep every run's plan file in this folder");
+  cmd->add_option("--merge", o->merge, "join results CSVs into --out, dropping duplicate runs")->expected(1, -1);
+  cmd->add_flag("--dry-run", o->dry_run, "list the runs (after --shard) and exit");
+  cmd->callback([o, &exit_code] { exit_code = run_bench(*o); });
+}
+
+}  // namespace taut::cli
