@@ -11,6 +11,19 @@ namespace taut::cli {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// The first candidate that exists, else the first candidate (so an error
+// names where taut looked).
+std::string first_existing(const std::vector<fs::path>& candidates) {
+  std::error_code ec;
+  for (const fs::path& p : candidates)
+    if (fs::exists(p, ec)) return p.lexically_normal().string();
+  return candidates.front().string();
+}
+
+}  // namespace
+
 std::string data_dir() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
@@ -22,10 +35,16 @@ std::string locate_config(const std::string& name) {
   std::vector<fs::path> candidates;
   if (const std::string d = data_dir(); !d.empty()) candidates.push_back(fs::path(d) / "configs" / name);
   candidates.push_back(fs::path("configs") / name);
-  std::error_code ec;
-  for (const fs::path& p : candidates)
-    if (fs::exists(p, ec)) return p.lexically_normal().string();
-  return candidates.front().string();
+  return first_existing(candidates);
+}
+
+std::string locate_shipped(const std::string& relative) {
+  const fs::path rel(relative);
+  std::vector<fs::path> candidates;
+  if (const std::string d = data_dir(); !d.empty())
+    candidates.push_back(fs::path(d) / rel.lexically_relative(*rel.begin()));
+  candidates.push_back(rel);
+  return first_existing(candidates);
 }
 
 }  // namespace taut::cli

@@ -1,5 +1,5 @@
 #pragma once
-// Finds the bundled configs/ folder for default pipeline files.
+// Finds files shipped with taut: the bundled configs/ and apps/report/.
 #include <string>
 
 namespace taut::cli {
@@ -13,5 +13,10 @@ std::string locate_config(const std::string& name);
 
 // <dir of the running taut>/<data dir> (../share/taut), or "" if unknown.
 std::string data_dir();
+
+// `relative` (e.g. "apps/report/plots.py") under . or the data dir
+// (without its first folder, e.g. <data dir>/report/plots.py); the first that exists,
+// else `relative`.
+std::string locate_shipped(const std::string& relative);
 
 }  // namespace taut::cli

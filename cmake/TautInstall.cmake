@@ -5,6 +5,7 @@
 #   P/<libdir>/taut/plugins/taut_*.so   the shipped plugins
 #   P/include/taut/...                  public headers, with the generated version.hpp
 #   P/<datadir>/taut/{configs,maps}     pipelines and the maps they name
+#   P/<datadir>/taut/report/plots.py    taut report's plots (matplotlib)
 #   P/<libdir>/cmake/taut/              find_package(taut): taut::taut, taut::testing, taut_add_plugin
 #   P/<libdir>/pkgconfig/taut.pc        for builds without CMake
 # The build tree mirrors the data layout (build/<datadir>/taut links to the
@@ -19,6 +20,12 @@ foreach(dir configs maps)
   endif()
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${TAUT_DATA_INSTALL_DIR}/${dir})
 endforeach()
+# taut report's plotting script: <datadir>/taut/report/plots.py.
+set(link ${PROJECT_BINARY_DIR}/${TAUT_DATA_INSTALL_DIR}/report)
+if(NOT EXISTS ${link})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/apps/report ${link} SYMBOLIC)
+endif()
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/apps/report/plots.py DESTINATION ${TAUT_DATA_INSTALL_DIR}/report)
 
 install(TARGETS taut_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS taut EXPORT tautTargets
