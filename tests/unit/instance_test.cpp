@@ -261,9 +261,12 @@ TEST(RandomQuery, FillsAComponentExactly) {
 
 TEST(RandomQuery, Errors) {
   const Grid one = parse_movingai_map("type octile\nheight 2\nwidth 2\nmap\n.@\n@@\n", "one.map");
-  EXPECT_TRUE(contains(input_error([&] { random_query(one, 1, 0.35, 0); }), "too few"));
+  // Errors name the map file first ("which file?").
+  const std::string few = input_error([&] { random_query(one, 1, 0.35, 0); });
+  EXPECT_EQ(few.rfind("one.map: ", 0), 0u) << few;
+  EXPECT_TRUE(contains(few, "too few")) << few;
   const Grid none = parse_movingai_map("type octile\nheight 1\nwidth 2\nmap\n@@\n", "none.map");
-  EXPECT_TRUE(contains(input_error([&] { random_query(none, 1, 0.35, 0); }), "no free cell"));
+  EXPECT_EQ(input_error([&] { random_query(none, 1, 0.35, 0); }), "none.map: no free cell");
   const Grid g(4, 3);
   EXPECT_TRUE(contains(input_error([&] { random_query(g, 0, 0.35, 0); }), "positive"));
   EXPECT_TRUE(contains(input_error([&] { random_query(g, 2, 0.5, 0); }), "radius"));

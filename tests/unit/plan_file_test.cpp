@@ -12,6 +12,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -200,13 +201,92 @@ TEST(PlanFile, StructureErrorsNameFileAndPlace) {
   for (const Case& c : cases) {
     const std::string path = dir.write("bad.json", edited(c.from, c.to));
     const std::string msg = input_error([&] { read_plan_file(path); });
-    EXPECT_EQ(msg.rfind(path + ": ", 0), 0u) << c.to << " -> " << msg;
+    EXPECT_TRUE(std::regex_search(msg, std::regex("^" + path + ":\\d+:\\d+: "))) << c.to << " -> " << msg;
     for (const auto& w : c.what) EXPECT_TRUE(contains(msg, w)) << c.to << " -> " << msg;
   }
   const std::string msg = input_error([] { read_plan_file("no/such/plan.json"); });
   EXPECT_TRUE(contains(msg, "no/such/plan.json: cannot open")) << msg;
   const std::string array = dir.write("array.json", "[1, 2]");
   EXPECT_TRUE(contains(input_error([&] { read_plan_file(array); }), "object"));
+}
+
+// "file:line:col: " of the first `needle` in `text` (1-based, bytes).
+std::string position_prefix(const std::string& path, const std::string& text, const std::string& needle) {
+  const std::size_t at = text.find(needle);
+  EXPECT_NE(at, std::string::npos) << needle;
+  const std::size_t line = 1 + std::count(text.begin(), text.begin() + at, '\n');
+  const std::size_t line_start = text.rfind('\n', at) == std::string::npos ? 0 : text.rfind('\n', at) + 1;
+  return path + ":" + std::to_string(line) + ":" + std::to_string(at - line_start + 1) + ": ";
+}
+
+TEST(PlanFile, ContentErrorsCarryTheLineAndColumnOfTheValue) {
+  TempDir dir("taut_plan_file");
+  struct Case {
+    std::string from, to, at;
+  };
+  const Case cases[] = {
+      {"[2.5, 2, 1.25]", "[0.5, 2, 1.25]", "[0.5, 2, 1.25]"},  // agents[0].path[2]: t does not increase
+      {"\"radius\": 0.25", "\"radius\": 0.5", "0.5"},         // agents[1].radius
+      {"\"solved\": true", "\"solved\": 1", "1,\n    \"makespan\""},
+      {"\"width\": 5", "\"width\": \"5\"", "\"5\""},
+  };
+  for (const Case& c : cases) {
+    const std::string text = edited(c.from, c.to);
+    const std::string path = dir.write("bad.json", text);
+    const std::string msg = input_error([&] { read_plan_file(path); });
+    EXPECT_EQ(msg.rfind(position_prefix(path, text, c.at), 0), 0u) << c.to << " -> " << msg;
+  }
+}
+
+TEST(PlanFile, DeepNestingIsRefusedWithAPositionAndAShortLine) {
+  TempDir dir("taut_plan_file");
+  const std::size_t depth = 100000;
+  const std::string deep = std::string(depth, '[') + std::string(depth, ']');
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"\"taut-plan\"", deep},
+                                 {"\"width\": 5", "\"width\": " + deep},
+                                 {"[1, 0, 1]", "[1, 0, " + deep + "]"}}) {
+    const std::string text = edited(from, to);
+    const std::string path = dir.write("deep.json", text);
+    const std::string msg = input_error([&] { read_plan_file(path); });
+    EXPECT_TRUE(std::regex_search(msg, std::regex("^" + path + ":\\d+:\\d+: nested deeper than 32 levels$")))
+        << msg.substr(0, 300);
+  }
+}
+
+TEST(PlanFile, BadValuesAreQuotedShort) {
+  TempDir dir("taut_plan_file");
+  const std::string long_string = "\"" + std::string(10000, 'x') + "\"";
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"\"width\": 5", "\"width\": " + long_string},
+                                 {"\"taut-plan\"", long_string},
+                                 {"\"solved\": true", "\"solved\": " + long_string}}) {
+    const std::string path = dir.write("long.json", edited(from, to));
+    const std::string msg = input_error([&] { read_plan_file(path); });
+    EXPECT_LT(msg.size(), path.size() + 120) << msg.substr(0, 300);
+    EXPECT_TRUE(contains(msg, "xxx...")) << msg.substr(0, 300);
+  }
+}
+
+TEST(PlanFile, NumbersOutsideADoubleAreInputErrorsWithAPosition) {
+  TempDir dir("taut_plan_file");
+  for (const char* big : {"1e999", "-1e999", "1" "000000000000000000000000000000000000000000000000000000"
+                                              "e300"}) {
+    const std::string text = edited("[1, 0, 1]", std::string("[1, ") + big + ", 1]");
+    const std::string path = dir.write("big.json", text);
+    const std::string msg = input_error([&] { read_plan_file(path); });
+    EXPECT_EQ(msg.rfind(position_prefix(path, text, big) + "number ", 0), 0u) << msg;
+    EXPECT_TRUE(contains(msg, "is out of range")) << msg;
+  }
+}
+
+TEST(PlanFile, DuplicateKeysAreRefused) {
+  TempDir dir("taut_plan_file");
+  const std::string text = edited("\"height\": 3", "\"height\": 3, \"width\": 9");
+  const std::string path = dir.write("dup.json", text);
+  const std::string msg = input_error([&] { read_plan_file(path); });
+  EXPECT_EQ(msg, position_prefix(path, text, "\"width\": 9") + "key \"width\" appears twice in one object");
+  const std::string inner = edited("\"id\": 7,", "\"id\": 7, \"id\": 8,");
+  EXPECT_TRUE(contains(input_error([&] { read_plan_file(dir.write("dup2.json", inner)); }),
+                       "key \"id\" appears twice"));
 }
 
 TEST(AtomicWrite, MissingFolderCreatesNothing) {

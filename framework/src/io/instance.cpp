@@ -128,8 +128,9 @@ Query random_query(const Grid& grid, int agents, double radius, std::uint64_t se
       if (static_cast<std::size_t>(l) >= sizes.size()) sizes.resize(l + 1, 0);
       ++sizes[l];
     }
-  const std::string map = grid.name.empty() ? std::string("the map") : "map " + grid.name;
-  if (sizes.empty()) throw Error(Code::InputError, map + " has no free cell");
+  // Errors name the map file first, as the readers' do ("m.map: ...").
+  const std::string map = grid.name.empty() ? std::string("map") : grid.name;
+  if (sizes.empty()) throw Error(Code::InputError, map + ": no free cell");
   const int best = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
   std::vector<CellId> cells;
   for (CellId c = 0; c < static_cast<CellId>(label.size()); ++c)
@@ -137,9 +138,9 @@ Query random_query(const Grid& grid, int agents, double radius, std::uint64_t se
   const std::size_t n = agents;
   // Goals differ from their own start, so one agent needs two cells.
   if (cells.size() < std::max<std::size_t>(n, 2))
-    throw Error(Code::InputError, "the largest connected component of " + map + " has " +
+    throw Error(Code::InputError, map + ": the largest connected component has " +
                                       std::to_string(cells.size()) + " cells, too few for " +
-                                      std::to_string(n) + " agents");
+                                      std::to_string(n) + " random agents");
 
   std::mt19937_64 rng(seed);
   Query q;
@@ -166,7 +167,11 @@ Query random_query(const Grid& grid, int agents, double radius, std::uint64_t se
     q.goals.push_back(pool[i]);
   }
   for (std::size_t i = 0; i < n; ++i) q.agents.push_back({static_cast<int>(i), radius});
-  check_query(grid, q);
+  try {
+    check_query(grid, q);
+  } catch (const Error& err) {
+    throw Error(err.code(), map + ": " + err.what());
+  }
   return q;
 }
 

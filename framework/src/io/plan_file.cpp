@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "json_scan.hpp"
 #include "taut/core/status.hpp"
 #include "text_file.hpp"
 
@@ -24,6 +25,8 @@ using OrderedJson = nlohmann::ordered_json;
 
 constexpr const char* kFormat = "taut-plan";
 constexpr int kVersion = 1;
+constexpr std::size_t kMaxDepth = 32;     // a plan file nests 5 levels
+constexpr std::size_t kMaxQuoted = 40;    // characters of a bad value shown in a message
 
 // ---- writing ----------------------------------------------------------------
 
@@ -93,13 +96,27 @@ OrderedJson stats_json(const PlanFile& plan) {
 
 // ---- reading ----------------------------------------------------------------
 
-// Reports "file: where: what".
+// A bad value for a message: short scalars as written, the rest described.
+std::string quote(const Json& v) {
+  if (v.is_array()) return "an array of " + std::to_string(v.size());
+  if (v.is_object()) return "an object";
+  if (v.is_binary()) return "an array";
+  std::string s = v.dump(-1, ' ', false, Json::error_handler_t::replace);
+  if (s.size() > kMaxQuoted) s = s.substr(0, kMaxQuoted) + "...";
+  return s;
+}
+
+// Reports "file:line:col: where: what" (the line and column of the value
+// `where` names, when the text shows where it is).
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  Reader(std::string file, const std::string& text) : file_(std::move(file)), text_(text) {}
 
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw Error(Code::InputError, file_ + ": " + (where.empty() ? "" : where + ": ") + what);
+    std::string at = file_;
+    if (const auto p = io_detail::locate_json_value(text_, io_detail::split_json_path(where)))
+      at += ":" + std::to_string(p->line) + ":" + std::to_string(p->column);
+    throw Error(Code::InputError, at + ": " + (where.empty() ? "" : where + ": ") + what);
   }
   const Json& member(const Json& obj, const char* key, const std::string& where) const {
     auto it = obj.find(key);
@@ -108,19 +125,19 @@ class Reader {
   }
   int integer(const Json& v, const std::string& where) const {
     constexpr long long lo = std::numeric_limits<int>::min(), hi = std::numeric_limits<int>::max();
-    if (!v.is_number_integer()) fail(where, "expected an integer, got " + v.dump());
+    if (!v.is_number_integer()) fail(where, "expected an integer, got " + quote(v));
     if (v.is_number_unsigned() ? v.get<unsigned long long>() > hi
                                : (v.get<long long>() < lo || v.get<long long>() > hi))
-      fail(where, "integer " + v.dump() + " out of range");
+      fail(where, "integer " + quote(v) + " out of range");
     return v.get<int>();
   }
   double number(const Json& v, const std::string& where) const {
     if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();  // written for NaN
-    if (!v.is_number()) fail(where, "expected a number, got " + v.dump());
+    if (!v.is_number()) fail(where, "expected a number, got " + quote(v));
     return v.get<double>();
   }
   Cell cell(const Json& v, const std::string& where, int width, int height) const {
-    if (!v.is_array() || v.size() != 2) fail(where, "expected [x, y], got " + v.dump());
+    if (!v.is_array() || v.size() != 2) fail(where, "expected [x, y], got " + quote(v));
     const Cell c{integer(v[0], where + "[0]"), integer(v[1], where + "[1]")};
     if (c.x < 0 || c.y < 0 || c.x >= width || c.y >= height)
       fail(where, "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ") is outside the " +
@@ -130,6 +147,7 @@ class Reader {
 
  private:
   std::string file_;
+  const std::string& text_;
 };
 
 std::string agent_where(std::size_t i) { return "agents[" + std::to_string(i) + "]"; }
@@ -141,10 +159,10 @@ Trajectory read_path(const Reader& r, const Json& path, const std::string& where
     const Json& p = path[k];
     const std::string at = where + "[" + std::to_string(k) + "]";
     if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
-      r.fail(at, "expected [t, x, y], got " + p.dump());
+      r.fail(at, "expected [t, x, y], got " + quote(p));
     const Waypoint w{p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
     if (!traj.waypoints.empty() && !(w.t > traj.waypoints.back().t))
-      r.fail(at, "t " + p[0].dump() + " does not increase (previous t " + path[k - 1][0].dump() + ")");
+      r.fail(at, "t " + quote(p[0]) + " does not increase (previous t " + quote(path[k - 1][0]) + ")");
     traj.waypoints.push_back(w);
   }
   return traj;
@@ -218,7 +236,7 @@ void read_stats(const Reader& r, const Json& stats, PlanFile& plan) {
   for (const auto& [key, value] : stats.items()) {
     const std::string where = "stats." + key;
     if (key == "solved") {
-      if (!value.is_boolean()) r.fail(where, "expected true or false, got " + value.dump());
+      if (!value.is_boolean()) r.fail(where, "expected true or false, got " + quote(value));
       plan.solved = value.get<bool>();
     } else if (key == "timings_ms") {
       if (!value.is_object()) r.fail(where, "expected an object");
@@ -265,19 +283,23 @@ void write_plan_file(const PlanFile& plan, const std::string& path) {
 }
 
 PlanFile read_plan_file(const std::string& path) {
-  const Reader r(path);
+  const std::string text = io_detail::read_text_file(path);
+  // Depth, overflowing numbers and duplicate keys first: nlohmann would
+  // recurse without bound, throw without a position, or keep the last key.
+  io_detail::check_json_text(text, path, kMaxDepth);
+  const Reader r(path, text);
   std::vector<Trajectory> paths;
-  const Json j = parse(io_detail::read_text_file(path), path, r, paths);
+  const Json j = parse(text, path, r, paths);
   if (!j.is_object()) r.fail("", "expected a JSON object");
   const Json& format = r.member(j, "format", "");
-  if (format != kFormat) r.fail("format", "not a taut plan file (format is " + format.dump() + ")");
+  if (format != kFormat) r.fail("format", "not a taut plan file (format is " + quote(format) + ")");
   const Json& version = r.member(j, "version", "");
   if (version != kVersion)
-    r.fail("version", "unsupported version " + version.dump() + " (this build reads version " +
+    r.fail("version", "unsupported version " + quote(version) + " (this build reads version " +
                           std::to_string(kVersion) + ")");
   PlanFile plan;
   if (auto it = j.find("map"); it != j.end()) {
-    if (!it->is_string()) r.fail("map", "expected a string, got " + it->dump());
+    if (!it->is_string()) r.fail("map", "expected a string, got " + quote(*it));
     plan.map = it->get<std::string>();
   }
   plan.width = r.integer(r.member(j, "width", ""), "width");
