@@ -41,7 +41,8 @@ const RawPath& ConflictRepair::raw(int agent) {
 
 bool ConflictRepair::sipp_allowed() const {
   return allow_sipp_ && options_.time_budget > 0.0 && !deadline_.expired() &&
-         !total_budget_.expired();
+         !total_budget_.expired() &&
+         (options_.total_expansions == 0 || expansions_used_ < options_.total_expansions);
 }
 
 void ConflictRepair::push(int a, int b, double t) {
@@ -154,6 +155,7 @@ bool ConflictRepair::replan(int agent, double contact, const Deadline& budget, R
     if (q.goals.empty()) return false;
     const auto t_search = std::chrono::steady_clock::now();
     const SippResult res = planner.plan(q, budget);
+    expansions_used_ += res.expansions;
     stats.sipp_search_ms += ms_since(t_search);
     ++stats.sipp_searches;
     if (!res.found) continue;

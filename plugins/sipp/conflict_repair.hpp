@@ -36,6 +36,7 @@ struct RepairOptions {
   SippOptions sipp;
   double time_budget = 0.5;        // seconds of SIPP per conflict
   double total_time_budget = 10.0; // seconds of SIPP per call
+  long long total_expansions = 0;  // SIPP states expanded per call; then raw fallback (0: no limit)
   double rejoin_window = 48.0;     // rejoin candidates within this time after the contact
   int max_rejoins = 12;            // rejoin candidates per search
   int start_anchors = 4;           // start anchors tried, latest first
@@ -105,6 +106,7 @@ class ConflictRepair {
   std::map<std::pair<int, int>, int> attempts_;
   Deadline total_budget_;
   bool allow_sipp_ = true;
+  long long expansions_used_ = 0;
   std::vector<char> corridor_;       // one flag per cell
   std::vector<CellId> corridor_set_;  // the flags that are up
   std::string raw_conflict_;  // set when two raw stretches collide

@@ -15,6 +15,8 @@ Status SippResolver::configure(const Params& p) {
   if (!(o.time_budget >= 0.0)) p.fail("time_budget", "must be >= 0 seconds");
   o.total_time_budget = p.get_double("total_time_budget", o.total_time_budget);
   if (!(o.total_time_budget >= 0.0)) p.fail("total_time_budget", "must be >= 0 seconds");
+  o.total_expansions = p.get_int("total_expansions", o.total_expansions);
+  if (o.total_expansions < 0) p.fail("total_expansions", "must be >= 0 (0: no limit)");
   o.sipp.max_expansions = static_cast<int>(p.get_int("max_expansions", o.sipp.max_expansions));
   if (o.sipp.max_expansions < 1) p.fail("max_expansions", "must be >= 1");
   o.sipp.connectivity = static_cast<int>(p.get_int("connectivity", o.sipp.connectivity));

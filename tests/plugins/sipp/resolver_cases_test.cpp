@@ -58,11 +58,15 @@ struct Outcome {
   Stats stats;
 };
 
+// No wall-clock budgets unless `params` sets one: SIPP is bounded by its
+// expansion budgets alone, so outcomes do not depend on the machine's speed.
 Outcome resolve(const ResolverCase& c, const std::string& params = "") {
+  std::string toml = params;
+  if (toml.find("time_budget") == std::string::npos) toml += "\ntime_budget = inf\ntotal_time_budget = inf\n";
   SippResolver r;
-  EXPECT_TRUE(r.configure(Params::from_toml(params)).ok());
+  EXPECT_TRUE(r.configure(Params::from_toml(toml)).ok());
   Outcome run{{}, c.input, {}};
-  run.status = r.resolve(c.problem(), c.raw, run.out, run.stats, Deadline::in_seconds(30));
+  run.status = r.resolve(c.problem(), c.raw, run.out, run.stats, Deadline::never());
   return run;
 }
 
@@ -105,15 +109,19 @@ TEST(SippResolver, KeepsTheHigherPriorityAgentAndRejoinsOnTime) {
   for (std::size_t k = 0; k < c.input[0].waypoints.size(); ++k) {
     EXPECT_EQ(run.out[0].waypoints[k].t, c.input[0].waypoints[k].t);
     EXPECT_EQ(run.out[0].waypoints[k].x, c.input[0].waypoints[k].x);
+    EXPECT_EQ(run.out[0].waypoints[k].y, c.input[0].waypoints[k].y);
   }
-  EXPECT_NE(run.out[1].waypoints.size(), 0u);
+  EXPECT_TRUE(validate(c.grid, run.out, radii_of(c.query)).ok());
   for (double t = 8.0; t <= 12.0; t += 0.125)
     EXPECT_LT((run.out[1].at(t) - c.input[1].at(t)).norm(), 1e-9) << "t " << t;
-  // Before the rejoin it differs: it was replanned.
-  double moved = 0.0;
+  // Before the rejoin B is on a new path: somewhere neither its smoothed
+  // input nor its raw moves (a revert to raw would be one or the other).
+  const Trajectory raw_b = to_trajectories(c.grid, c.raw)[1];
+  double off_both = 0.0;
   for (double t = 0.0; t < 8.0; t += 0.125)
-    moved = std::max(moved, (run.out[1].at(t) - c.input[1].at(t)).norm());
-  EXPECT_GT(moved, 0.1);
+    off_both = std::max(off_both, std::min((run.out[1].at(t) - c.input[1].at(t)).norm(),
+                                           (run.out[1].at(t) - raw_b.at(t)).norm()));
+  EXPECT_GT(off_both, 0.1);
 }
 
 TEST(SippResolver, ZeroBudgetFallsBackToRawMoves) {

@@ -5,6 +5,7 @@
 // of our own greedy raw plan, which ignores the other agents entirely.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -41,27 +42,78 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
+// The shipped pipeline with its wall-clock budgets replaced by expansion
+// budgets (max_expansions per search, total_expansions per call), so the
+// result does not depend on the machine's speed.
+std::string speed_independent(std::string config) {
+  for (const std::string key : {"time_budget = 0.5", "total_time_budget = 10.0"}) {
+    const auto at = config.find(key);
+    EXPECT_NE(at, std::string::npos) << key;
+    if (at != std::string::npos) config.replace(at, key.size(), key.substr(0, key.find('=')) + "= inf");
+  }
+  const auto resolver = config.find("[resolver]\n");
+  EXPECT_NE(resolver, std::string::npos);
+  if (resolver != std::string::npos) config.insert(resolver + 11, "total_expansions = 400000\n");
+  return config;
+}
+
+// The same pipeline without its resolver: the smoothed trajectories SIPP got.
+std::vector<taut::Trajectory> smoothed_only(const std::string& config, taut::Registry& registry,
+                                            const taut::Grid& grid, const taut::Query& query) {
+  std::string text = config.substr(0, config.find("[resolver]"));
+  const std::string stages = "stages = [\"generator\", \"smoother\", \"resolver\"]";
+  text.replace(text.find(stages), stages.size(), "stages = [\"generator\", \"smoother\"]");
+  auto pipeline = taut::Pipeline::from_string(text, "configs/default.toml", registry);
+  return pipeline.run(grid, query, taut::Deadline::never()).trajectories;
+}
+
+// Agents whose final trajectory is, at some time, neither their smoothed
+// input nor their raw moves (a revert gives one or the other), and agents
+// whose trajectory changed at all: judged from the trajectories, not from
+// the resolver's own counters.
+std::pair<int, int> replanned_and_changed(const std::vector<taut::Trajectory>& out,
+                                          const std::vector<taut::Trajectory>& input,
+                                          const std::vector<taut::Trajectory>& raw) {
+  int replanned = 0, changed = 0;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    bool moved = false, off_both = false;
+    const double end = std::max({out[i].end_time(), input[i].end_time(), raw[i].end_time()}) + 1.0;
+    for (double t = 0.0; t <= end && !off_both; t += 0.125) {
+      const double d_in = (out[i].at(t) - input[i].at(t)).norm();
+      moved |= d_in > 1e-6;
+      off_both |= d_in > 1e-6 && (out[i].at(t) - raw[i].at(t)).norm() > 1e-6;
+    }
+    changed += moved;
+    replanned += off_both;
+  }
+  return {replanned, changed};
+}
+
 void run_pipeline(const std::string& map, const std::string& scen, int agents, bool blind) {
   Loaded plugins;
   if (!plugins.ready) GTEST_SKIP() << "pibt8, string_pull and sipp are not all built in this tree";
-  std::string config = read_text("configs/default.toml");
+  std::string config = speed_independent(read_text("configs/default.toml"));
   ASSERT_NE(config.find("critical_regions = true"), std::string::npos);
   if (blind) config.replace(config.find("critical_regions = true"), 23, "critical_regions = false");
   auto pipeline = taut::Pipeline::from_string(config, "configs/default.toml", plugins.registry);
   const taut::Grid grid = taut::read_movingai_map(map);
   const taut::Query query = taut::query_from_scenario(grid, taut::read_scenario(scen), agents, 0.35);
-  const taut::PipelineResult r = pipeline.run(grid, query, taut::Deadline::in_seconds(300));
+  const taut::PipelineResult r = pipeline.run(grid, query, taut::Deadline::never());
   ASSERT_TRUE(r.status.ok()) << r.status.describe();
   EXPECT_TRUE(taut::validate(grid, r.trajectories, radii(query)).ok());
-  EXPECT_EQ(r.stats.at("conflicts_remaining"), 0.0);
-  const double found = r.stats.at("conflicts_found");
-  const double sipp = r.stats.at("resolved_by_sipp"), rev = r.stats.at("reverted");
-  if (blind) {
-    EXPECT_GT(found, 100.0);  // a real load
-    EXPECT_GE(sipp, 0.8 * (sipp + rev)) << sipp << " by SIPP, " << rev << " reverted";
-  }
+  // The resolver had work: the smoothed input collides.
+  const std::vector<taut::Trajectory> input = smoothed_only(config, plugins.registry, grid, query);
+  ASSERT_EQ(input.size(), query.size());
+  const std::size_t input_conflicts = taut::validate(grid, input, radii(query)).conflicts.size();
+  EXPECT_GT(input_conflicts, blind ? 100u : 0u);  // blind pulling: a real load
+  const auto [replanned, changed] =
+      replanned_and_changed(r.trajectories, input, taut::to_trajectories(grid, r.raw, query.start_time));
+  EXPECT_GT(changed, 0);
+  if (blind) EXPECT_GE(replanned, 0.8 * changed) << replanned << " replanned of " << changed << " changed";
   std::cout << map << ", " << agents << " agents" << (blind ? " (blind smoothing)" : "") << ": "
-            << found << " conflicts found, " << sipp << " fixed by SIPP, " << rev << " reverted\n";
+            << input_conflicts << " conflicts in the input, " << changed << " agents changed, " << replanned
+            << " of them on new paths; resolver: " << r.stats.at("resolved_by_sipp") << " fixed by SIPP, "
+            << r.stats.at("reverted") << " reverted\n";
 }
 
 const char* kBerlin = "maps/Berlin_1_256.map";
@@ -79,14 +131,14 @@ TEST(SippStress, Warehouse300AgentsBlindSmoothing) {
 TEST(SippStress, Pibt4ConfigRunsClean) {
   Loaded plugins;
   if (!plugins.ready) GTEST_SKIP() << "pibt8, string_pull and sipp are not all built in this tree";
-  auto pipeline = taut::Pipeline::from_file("configs/pibt4.toml", plugins.registry);
+  auto pipeline = taut::Pipeline::from_string(speed_independent(read_text("configs/pibt4.toml")),
+                                              "configs/pibt4.toml", plugins.registry);
   const taut::Grid grid = taut::read_movingai_map(kWarehouse);
   const taut::Query query =
       taut::query_from_scenario(grid, taut::read_scenario(kWarehouseScen), 200, 0.35);
-  const taut::PipelineResult r = pipeline.run(grid, query, taut::Deadline::in_seconds(300));
+  const taut::PipelineResult r = pipeline.run(grid, query, taut::Deadline::never());
   ASSERT_TRUE(r.status.ok()) << r.status.describe();
   EXPECT_TRUE(taut::validate(grid, r.trajectories, radii(query)).ok());
-  EXPECT_EQ(r.stats.at("conflicts_remaining"), 0.0);
   // 4-connected raw moves: every raw step is axis-aligned.
   for (std::size_t k = 1; k < r.raw.configs.size(); ++k)
     for (std::size_t i = 0; i < query.size(); ++i) {

@@ -71,7 +71,7 @@ TEST(StringPullPlugin, NeverShorterThanTheAnyAngleLowerBound) {
     EXPECT_NEAR(stats.at("lower_bound"), total, 1e-9);
     EXPECT_NEAR(stats.at("length_over_lower_bound"), length / total, 1e-12);
     EXPECT_GE(stats.at("length_over_lower_bound"), 1.0);
-    EXPECT_GE(stats.at("lower_bound_ms"), 0.0);
+    EXPECT_EQ(stats.count("lower_bound_ms"), 1u);  // its time is reported
   }
 }
 
@@ -91,9 +91,16 @@ TEST(StringPullPlugin, ShippedConfigsRunOnARealMap) {
     ASSERT_EQ(r.trajectories.size(), query.size());
     EXPECT_GT(r.stats.at("reduction"), 0.0) << config;
     // With no resolver, the plan is refused exactly when smoothing introduced
-    // collisions, and the validator sees as many as the smoother counted.
-    EXPECT_EQ(double(r.validation.conflicts.size()), r.stats.at("intersections_introduced")) << config;
-    EXPECT_EQ(r.solved, r.validation.conflicts.empty()) << config << ": " << r.status.describe();
+    // collisions. The smoother's count is checked against every pair tested
+    // directly (no hashing, not the validator's report), and blind pulling
+    // must introduce some, or the comparison would say nothing.
+    int colliding = 0;
+    for (std::size_t a = 0; a < r.trajectories.size(); ++a)
+      for (std::size_t b = a + 1; b < r.trajectories.size(); ++b)
+        colliding += taut::check_pair(r.trajectories[a], r.trajectories[b], 0.35, 0.35).has_value();
+    EXPECT_EQ(double(colliding), r.stats.at("intersections_introduced")) << config;
+    if (std::string(config) == "configs/naive_pull.toml") EXPECT_GT(colliding, 0) << config;
+    EXPECT_EQ(r.solved, colliding == 0) << config << ": " << r.status.describe();
     EXPECT_TRUE(r.validation.obstacles.empty()) << config;
   }
 }

@@ -191,7 +191,7 @@ TEST(StringPull, StatsAgreeWithTheTrajectories) {
         for (std::size_t b = a + 1; b < plan.agents(); ++b)
           colliding += taut::check_pair(out.trajectories[a], out.trajectories[b], 0.35, 0.35).has_value();
       EXPECT_EQ(out.stats.at("intersections_introduced"), double(colliding));
-      EXPECT_GE(out.stats.at("smooth_ms"), 0.0);
+      EXPECT_EQ(out.stats.count("smooth_ms"), 1u);  // its time is reported
       EXPECT_EQ(out.stats.count("lower_bound"), 0u);
     }
   }
