@@ -4,6 +4,7 @@
 // validation; 20 time limit, 21 cancelled, 22 out of memory; 30 input file
 // error, 31 config error, 32 plugin error, 33 usage error, 39 internal error.
 #include <iostream>
+#include <string>
 
 #include "commands.hpp"
 #include "taut/core/status.hpp"
@@ -15,6 +16,21 @@ int report_error(int code, const std::string& message) {
   std::cerr << "taut: " << message << '\n';
   return code;
 }
+
+namespace {
+
+// "unknown subcommand 'x'" when the first word names no subcommand, else "".
+std::string unknown_subcommand(CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return {};
+  std::string names;
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    if (sub->check_name(argv[1])) return {};
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+  }
+  return "unknown subcommand '" + std::string(argv[1]) + "' (subcommands: " + names + "; see --help)";
+}
+
+}  // namespace
 
 }  // namespace taut::cli
 
@@ -40,8 +56,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    const std::string unknown = taut::cli::unknown_subcommand(app, argc, argv);
     return taut::cli::report_error(static_cast<int>(taut::Code::UsageError),
-                                   std::string(e.what()) + " (see --help)");
+                                   unknown.empty() ? std::string(e.what()) + " (see --help)" : unknown);
   } catch (const taut::Error& e) {
     return taut::cli::report_error(static_cast<int>(e.code()), e.what());
   } catch (const std::bad_alloc&) {

@@ -1,4 +1,10 @@
-// taut plan: one query through a pipeline, written as a plan file.
+// taut plan: one query through a pipeline, written as a plan file. The run
+// has one deadline (the pipeline's time_limit, or --time-limit, which wins)
+// and Ctrl-C cancels it (exit 21); a plan is written only when the validator
+// passed it.
+#include <sys/resource.h>
+
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -6,6 +12,8 @@
 
 #include "commands.hpp"
 #include "config_locator.hpp"
+#include "interrupt.hpp"
+#include "plugin_path_option.hpp"
 #include "taut/io/instance.hpp"
 #include "taut/io/movingai.hpp"
 #include "taut/io/plan_file.hpp"
@@ -17,6 +25,7 @@ namespace {
 
 struct PlanOptions {
   std::string map, scen, config, out;
+  std::vector<std::string> plugin_paths;
   int agents = 0;
   int random = 0;
   std::optional<double> radius;
@@ -43,12 +52,24 @@ PlanFile to_plan_file(const Grid& grid, const Query& q, const PipelineResult& r)
   return f;
 }
 
+// The process's peak resident memory so far, in MiB (Linux: ru_maxrss in KiB).
+double peak_memory_mb() {
+  struct rusage usage {};
+  if (::getrusage(RUSAGE_SELF, &usage) != 0) return 0.0;
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+double stat_or_nan(const Stats& s, const char* key) {
+  const auto it = s.find(key);
+  return it == s.end() ? std::nan("") : it->second;
+}
+
 std::string summary(const Query& q, const PipelineResult& r) {
   std::ostringstream os;
   os.precision(6);
   os << (r.solved ? "solved" : "not solved") << ": " << q.size() << " agents, makespan "
-     << r.stats.at("makespan") << ", sum of costs " << r.stats.at("sum_of_costs") << ", length "
-     << r.stats.at("length") << "; " << r.total_ms << " ms (";
+     << stat_or_nan(r.stats, "makespan") << ", sum of costs " << stat_or_nan(r.stats, "sum_of_costs")
+     << ", length " << stat_or_nan(r.stats, "length") << "; " << r.total_ms << " ms (";
   for (std::size_t i = 0; i < r.timings.size(); ++i)
     os << (i ? ", " : "") << r.timings[i].stage << " " << r.timings[i].ms;
   os << ")";
@@ -64,21 +85,34 @@ int run_plan(const PlanOptions& o) {
   if (o.random < 0)
     return report_error(static_cast<int>(Code::UsageError), "plan: --random needs N > 0");
   Registry registry;
+  add_plugin_paths(registry, o.plugin_paths);
   Pipeline pipeline = Pipeline::from_file(o.config.empty() ? locate_config("default.toml") : o.config,
                                           registry);
+  if (o.time_limit) {
+    try {
+      pipeline.set_time_limit(*o.time_limit);
+    } catch (const Error&) {
+      return report_error(static_cast<int>(Code::UsageError),
+                          "plan: --time-limit must be a positive number of seconds");
+    }
+  }
   if (o.map.empty() && !pipeline.has_graph_stage())
     return report_error(static_cast<int>(Code::UsageError),
                         "plan: --map is required (the pipeline has no graph stage)");
   const double radius = o.radius.value_or(pipeline.settings().radius);
   if (!(radius > 0.0 && radius < 0.5))
     return report_error(static_cast<int>(Code::UsageError), "plan: --radius must be in (0, 0.5)");
-  const Deadline deadline = o.time_limit ? Deadline::in_seconds(*o.time_limit) : Deadline::never();
+  const Deadline deadline = pipeline.deadline(interrupt_flag());
   const Grid grid = pipeline.build_graph({o.map}, deadline);
   Query q = o.scen.empty() ? random_query(grid, o.random, radius, o.seed)
                            : query_from_scenario(grid, read_scenario(o.scen), o.agents, radius);
   q.seed = o.seed;
-  const PipelineResult r = pipeline.run(grid, q, deadline);
-  const bool plan_usable = r.status.ok() || r.status.code == Code::NoSolution;
+  PipelineResult r = pipeline.run(grid, q, deadline);
+  // Only a validated plan is written: solved, or the partial plan of a
+  // generator that gave up (exit 10). Nothing after Ctrl-C.
+  const bool plan_usable = r.validated && !interrupted();
+  if (interrupted() && r.status.ok()) r.status = Status::error(Code::Cancelled, "cancelled");
+  r.stats["peak_memory_mb"] = peak_memory_mb();
   if (plan_usable && !o.out.empty()) write_plan_file(to_plan_file(grid, q, r), o.out);
   if (plan_usable && !o.quiet) std::cout << summary(q, r) << '\n';
   if (!r.status.ok()) return report_error(static_cast<int>(r.status.code), r.status.describe());
@@ -96,9 +130,16 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--random", o->random, "plan N random start/goal pairs instead of a scenario");
   cmd->add_option("--config", o->config, "pipeline TOML (default: configs/default.toml)");
   cmd->add_option("--radius", o->radius, "agent radius in cells, in (0, 0.5) (default: the pipeline's)");
-  cmd->add_option("--seed", o->seed, "seed for --random and the planners' tie-breaking (default 0)");
-  cmd->add_option("--time-limit", o->time_limit, "seconds for the whole run (default: the pipeline's)");
+  cmd->add_option("--seed", o->seed, "seed for --random and the planners' tie-breaking (default 0)")
+      ->check(CLI::Validator(
+          [](std::string& s) {
+            return s.find('-') == std::string::npos ? std::string() : "must be a non-negative integer";
+          },
+          "UINT", "non-negative"));
+  cmd->add_option("--time-limit", o->time_limit,
+                  "seconds for the whole run; overrides the pipeline's time_limit (default: its)");
   cmd->add_option("--out", o->out, "write the plan file (JSON) here");
+  add_plugin_path_option(cmd, o->plugin_paths);
   cmd->add_flag("--quiet,-q", o->quiet, "print nothing on success");
   cmd->callback([o, &exit_code] { exit_code = run_plan(*o); });
 }

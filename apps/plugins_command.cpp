@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "plugin_path_option.hpp"
 #include "taut/runtime/registry.hpp"
 
 namespace taut::cli {
@@ -11,11 +12,13 @@ namespace {
 
 struct PluginsOptions {
   std::vector<std::string> paths;
+  std::vector<std::string> old_paths;  // --path, the old spelling
 };
 
 int run_plugins(const PluginsOptions& o) {
   Registry registry;
-  for (const std::string& p : o.paths) registry.add_search_path(p);
+  add_plugin_paths(registry, o.paths);
+  add_plugin_paths(registry, o.old_paths);
   registry.scan();
   std::cout << "search path:";
   for (const auto& p : registry.search_path()) std::cout << ' ' << p.string();
@@ -35,7 +38,8 @@ void add_plugins_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<PluginsOptions>();
   CLI::App* cmd = app.add_subcommand("plugins", "List the plugins found (kind, type, ABI, file) and the "
                                                 "files refused, with the reason");
-  cmd->add_option("--path", o->paths, "extra plugin folder to search (repeatable)");
+  add_plugin_path_option(cmd, o->paths);
+  cmd->add_option("--path", o->old_paths)->group("");  // hidden alias of --plugin-path
   cmd->callback([o, &exit_code] { exit_code = run_plugins(*o); });
 }
 

@@ -5,7 +5,8 @@
 //           metres), resolution (metres per cell), size and cell counts
 //   F.pgm   P5 image, free 254, occupied 0, unknown 205
 //   F.yaml  ROS map_server metadata for F.pgm (mode trinary)
-// Each file is written atomically; nothing is written when slicing fails.
+// The four files are written all or nothing: when slicing or any write fails,
+// every old file keeps its content. Ctrl-C cancels the slice (exit 21).
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -22,6 +23,8 @@
 #include <spdlog/sinks/stdout_sinks.h>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
+#include "plugin_path_option.hpp"
 #include "taut/io/movingai.hpp"
 #include "taut/io/plan_file.hpp"
 #include "taut/plugin/graph_source.hpp"
@@ -155,30 +158,47 @@ std::string frame_json(const Grid& g, const SliceOptions& o, const std::string& 
   return j.dump(2) + "\n";
 }
 
+// The plugin's parameters came from flags: what it calls a config error is a
+// usage error here.
+Code flag_code(Code c) { return c == Code::ConfigError ? Code::UsageError : c; }
+
 int fail(Code code, const std::string& message) {
   return report_error(static_cast<int>(code), "slice: " + message);
 }
 
+// The command line's own mistakes, as one short usage message ("" if none).
+std::string usage_problem(const SliceOptions& o) {
+  if (!std::isfinite(o.z_min) || !std::isfinite(o.z_max)) return "--z-min and --z-max must be finite";
+  if (!(o.z_min < o.z_max))
+    return "--z-min (" + number(o.z_min) + ") must be below --z-max (" + number(o.z_max) + ")";
+  if (o.resolution && !(*o.resolution > 0.0 && std::isfinite(*o.resolution)))
+    return "--resolution must be a positive number of metres";
+  if (o.inflate && !(*o.inflate >= 0.0 && std::isfinite(*o.inflate)))
+    return "--inflate must be zero or a positive number of metres";
+  if (o.min_occupied && *o.min_occupied < 1) return "--min-occupied must be a positive number of voxels";
+  for (const auto& v : {o.min_x, o.max_x, o.min_y, o.max_y})
+    if (v && !std::isfinite(*v)) return "crop bounds must be finite";
+  return {};
+}
+
 int run_slice(const SliceOptions& o) {
-  if (!(o.z_min < o.z_max)) {
-    return fail(Code::ConfigError, "--z-min (" + number(o.z_min) + ") must be below --z-max (" +
-                                       number(o.z_max) + ")");
-  }
+  if (const std::string why = usage_problem(o); !why.empty()) return fail(Code::UsageError, why);
   Grid grid;
   try {
     Registry registry;
-    for (const std::string& p : o.plugin_paths) registry.add_search_path(p);
+    add_plugin_paths(registry, o.plugin_paths);
     registry.scan();
     std::shared_ptr<GraphSource> source = registry.create<GraphSource>("octomap_slice");
     auto logger = std::make_shared<spdlog::logger>("slice", std::make_shared<spdlog::sinks::stderr_sink_st>());
     logger->set_level(spdlog::level::warn);
     source->set_context({"slice", logger});
     const Params params = Params::from_toml(params_toml(o), kSource);
-    if (Status s = source->configure(params); !s.ok()) return fail(s.code, as_flag_message(s.message));
-    if (Status s = source->build({}, grid, Deadline::never()); !s.ok())
-      return fail(s.code, as_flag_message(s.message));
+    if (Status s = source->configure(params); !s.ok())
+      return fail(flag_code(s.code), as_flag_message(s.message));
+    if (Status s = source->build({}, grid, Deadline(Deadline::Clock::time_point::max(), interrupt_flag())); !s.ok())
+      return fail(flag_code(s.code), as_flag_message(s.message));
   } catch (const Error& e) {
-    return fail(e.code(), as_flag_message(e.what()));
+    return fail(flag_code(e.code()), as_flag_message(e.what()));
   }
 
   const std::filesystem::path out(o.out);
@@ -188,18 +208,14 @@ int run_slice(const SliceOptions& o) {
   const std::string pgm_path = base.string() + ".pgm";
   const std::string yaml_path = base.string() + ".yaml";
   const Counts counts = count(grid);
-  std::vector<std::string> written;
+  if (interrupted()) return fail(Code::Cancelled, "cancelled; nothing written");
   try {
-    write_movingai_map(grid, out.string());
-    written.push_back(out.string());
-    write_file_atomically(json_path, frame_json(grid, o, out.filename().string(), counts));
-    written.push_back(json_path);
-    write_file_atomically(pgm_path, pgm(grid));
-    written.push_back(pgm_path);
-    write_file_atomically(yaml_path, ros_yaml(grid, std::filesystem::path(pgm_path).filename().string()));
+    write_files_atomically(
+        {{out.string(), movingai_map_text(grid)},
+         {json_path, frame_json(grid, o, out.filename().string(), counts)},
+         {pgm_path, pgm(grid)},
+         {yaml_path, ros_yaml(grid, std::filesystem::path(pgm_path).filename().string())}});
   } catch (const Error& e) {
-    std::error_code ec;
-    for (const std::string& p : written) std::filesystem::remove(p, ec);
     return fail(e.code(), e.what());
   }
   std::cout << o.octomap << " [" << number(o.z_min) << ", " << number(o.z_max) << ") m -> "
@@ -224,20 +240,17 @@ void add_slice_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", o->out, "output MovingAI map F.map (F.json, F.pgm, F.yaml beside it)")
       ->required();
   cmd->add_option("--resolution", o->resolution,
-                  "metres per cell: the octree's resolution (default) or a whole multiple of it")
-      ->check(CLI::PositiveNumber);
+                  "metres per cell: the octree's resolution (default) or a whole multiple of it");
   cmd->add_option("--unknown", o->unknown, "how unknown cells plan (default blocked)")
       ->check(CLI::IsMember({"blocked", "free"}));
-  cmd->add_option("--inflate", o->inflate, "inflate obstacles by this radius, metres (default 0)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--inflate", o->inflate, "inflate obstacles by this radius, metres (default 0)");
   cmd->add_option("--min-occupied", o->min_occupied,
-                  "occupied voxels a cell's column needs in the band to block it (default 1)")
-      ->check(CLI::PositiveNumber);
+                  "occupied voxels a cell's column needs in the band to block it (default 1)");
   cmd->add_option("--min-x", o->min_x, "crop: smallest world x, metres");
   cmd->add_option("--max-x", o->max_x, "crop: largest world x, metres (exclusive)");
   cmd->add_option("--min-y", o->min_y, "crop: smallest world y, metres");
   cmd->add_option("--max-y", o->max_y, "crop: largest world y, metres (exclusive)");
-  cmd->add_option("--plugin-path", o->plugin_paths, "extra plugin folder to search (repeatable)");
+  add_plugin_path_option(cmd, o->plugin_paths);
   cmd->callback([o, &exit_code] { exit_code = run_slice(*o); });
 }
 

@@ -1,28 +1,49 @@
 // taut validate: check a plan file with the exact continuous-time validator.
+// The grid comes from --map (a MovingAI file) or from a pipeline's graph
+// stage (--config, e.g. an OctoMap slice), the same way `taut plan` built it.
 #include <iostream>
+#include <sstream>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
+#include "plugin_path_option.hpp"
 #include "taut/core/status.hpp"
 #include "taut/core/validator.hpp"
 #include "taut/io/movingai.hpp"
 #include "taut/io/plan_file.hpp"
+#include "taut/runtime/pipeline.hpp"
 
 namespace taut::cli {
 
 namespace {
 
 struct ValidateOptions {
-  std::string plan, map;
+  std::string plan, map, config;
+  std::vector<std::string> plugin_paths;
   int show = 10;
 };
 
+Grid load_grid(const ValidateOptions& o) {
+  if (o.config.empty()) return read_movingai_map(o.map);
+  Registry registry;
+  add_plugin_paths(registry, o.plugin_paths);
+  Pipeline pipeline = Pipeline::from_file(o.config, registry);
+  if (o.map.empty() && !pipeline.has_graph_stage())
+    throw Error(Code::UsageError, "validate: --map is required (" + o.config + " has no graph stage)");
+  return pipeline.build_graph({o.map}, pipeline.deadline(interrupt_flag()));
+}
+
 int run_validate(const ValidateOptions& o) {
+  if (o.map.empty() && o.config.empty())
+    return report_error(static_cast<int>(Code::UsageError),
+                        "validate: give --map M.map or --config C.toml (the pipeline's graph stage)");
   const PlanFile plan = read_plan_file(o.plan);
-  const Grid grid = read_movingai_map(o.map);
+  const Grid grid = load_grid(o);
+  const std::string grid_name = o.map.empty() ? o.config + "'s graph" : o.map;
   if (plan.width != grid.width() || plan.height != grid.height())
     return report_error(static_cast<int>(Code::InputError),
                         o.plan + ": plan is for a " + std::to_string(plan.width) + "x" +
-                            std::to_string(plan.height) + " map, " + o.map + " is " +
+                            std::to_string(plan.height) + " map, " + grid_name + " is " +
                             std::to_string(grid.width()) + "x" + std::to_string(grid.height()));
   std::vector<double> radii;
   for (const Agent& a : plan.agents) radii.push_back(a.radius);
@@ -31,8 +52,10 @@ int run_validate(const ValidateOptions& o) {
     std::cout << "ok: " << plan.agents.size() << " agents, no collision, no obstacle hit\n";
     return 0;
   }
-  std::cout << "invalid: " << v.conflicts.size() << " colliding pair(s), " << v.obstacles.size()
-            << " obstacle hit(s), " << v.malformed.size() << " malformed trajectory(ies)\n";
+  std::ostringstream line;
+  line << "invalid: " << v.conflicts.size() << " colliding pair(s), " << v.obstacles.size()
+       << " obstacle hit(s), " << v.malformed.size() << " malformed trajectory(ies)";
+  std::cout << line.str() << '\n';
   int shown = 0;
   for (const PairConflict& c : v.conflicts) {
     if (shown++ >= o.show) break;
@@ -51,7 +74,7 @@ int run_validate(const ValidateOptions& o) {
     if (shown++ >= o.show) break;
     std::cout << "  malformed: agent " << plan.agents[a].id << " (empty or times not increasing)\n";
   }
-  return static_cast<int>(Code::InvalidPlan);
+  return report_error(static_cast<int>(Code::InvalidPlan), o.plan + ": " + line.str());
 }
 
 }  // namespace
@@ -61,7 +84,10 @@ void add_validate_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "validate", "Check a plan file: exit 0 iff collision-free in continuous time and inside the map");
   cmd->add_option("plan", o->plan, "plan file (JSON) written by taut plan")->required();
-  cmd->add_option("--map", o->map, "the MovingAI .map the plan is for")->required();
+  cmd->add_option("--map", o->map, "the MovingAI .map the plan is for");
+  cmd->add_option("--config", o->config,
+                  "a pipeline TOML whose graph stage builds the plan's grid (e.g. configs/octomap.toml)");
+  add_plugin_path_option(cmd, o->plugin_paths);
   cmd->add_option("--show", o->show, "how many problems to list (default 10)");
   cmd->callback([o, &exit_code] { exit_code = run_validate(*o); });
 }

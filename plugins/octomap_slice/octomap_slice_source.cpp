@@ -20,7 +20,7 @@ class OctomapSliceSource : public GraphSource {
  public:
   Status configure(const Params& params) override {
     params_ = params;
-    file_ = params.get_string("file", "");
+    file_ = params.get_path("file", "");
     options_.z_min = finite(params, "z_min", 0.1);
     options_.z_max = finite(params, "z_max", 1.8);
     if (!(options_.z_min < options_.z_max)) {

@@ -151,6 +151,10 @@ OctreeFile load_octree(const std::string& path) {
                    kBinaryHeader + "' or '" + kFullHeader + "')");
   }
   const Header header = read_header(in);
+  // A .bt stores occupancy bits only, whatever tree wrote it; OctoMap would
+  // read a ColorOcTree's as an OcTree without a word. Refuse it like a .ot.
+  if (binary && !header.id.empty() && header.id != "OcTree")
+    fail(path, "holds a " + printable(header.id) + "; octomap_slice reads OcTree maps only");
   in.clear();
   in.seekg(0);
   auto tree = binary ? read_binary(path, in) : read_full(path, in, header);

@@ -124,7 +124,12 @@ Slice slice_octree(const OctreeFile& file, const SliceOptions& opt, const Deadli
     }
   }
   if (opt.inflate > 0.0) {
-    out.counts.inflated = inflate_obstacles(out.grid, out.states, opt.inflate / out.grid.frame.resolution);
+    try {
+      out.counts.inflated =
+          inflate_obstacles(out.grid, out.states, opt.inflate / out.grid.frame.resolution, deadline);
+    } catch (const Error& e) {
+      throw Error(e.code(), file.path + ": " + e.what());
+    }
   }
   return out;
 }

@@ -1,70 +1,36 @@
 // The taut command line end to end: plans, validation, exit codes, and bad
 // input that must give one clear line and leave no output file behind.
-#include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <algorithm>
-
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
-#include <string>
 
-namespace fs = std::filesystem;
+#include "cli_support.hpp"
 
 namespace {
 
-struct CliRun {
-  int code;
-  std::string output;  // stdout and stderr
-};
+using namespace cli_test;
 
-CliRun taut(const std::string& args) {
-  const std::string cmd = std::string(TAUT_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-class Cli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("taut_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string tmp(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(tmp(name)) << text;
-    return tmp(name);
-  }
-  fs::path dir_;
-};
-
-const std::string kFix = "tests/fixtures/cli/";
-const std::string kMocks = TAUT_MOCK_PLUGIN_DIR;
-
-// A failed run: the expected code, one line naming `where`, no output file.
-void expect_clean_failure(const CliRun& r, int code, const std::string& where, const std::string& out) {
-  EXPECT_EQ(r.code, code) << r.output;
-  EXPECT_NE(r.output.find(where), std::string::npos) << r.output;
-  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
-  EXPECT_FALSE(fs::exists(out)) << out;
-}
-
+// Each subcommand's help shows its own usage line and every flag the README
+// names; the plugin folder flag is spelled the same everywhere.
 TEST_F(Cli, HelpOnEverySubcommand) {
-  for (const char* sub : {"", "plan", "validate", "plugins", "slice"}) {
-    const CliRun r = taut(std::string(sub) + " --help");
+  const std::vector<std::pair<std::string, std::vector<std::string>>> expected = {
+      {"plan", {"--map", "--scen", "--agents", "--random", "--config", "--radius", "--seed",
+                "--time-limit", "--out", "--quiet", "--plugin-path"}},
+      {"validate", {"--map", "--config", "--show", "--plugin-path"}},
+      {"plugins", {"--plugin-path"}},
+      {"slice", {"--octomap", "--z-min", "--z-max", "--resolution", "--unknown", "--inflate",
+                 "--min-occupied", "--min-x", "--max-x", "--min-y", "--max-y", "--plugin-path", "--out"}}};
+  for (const auto& [sub, flags] : expected) {
+    const CliRun r = taut(sub + " --help");
     EXPECT_EQ(r.code, 0) << sub << ": " << r.output;
-    EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub;
+    EXPECT_TRUE(std::regex_search(r.output, std::regex("Usage: \\S*taut " + sub + " "))) << r.output;
+    for (const std::string& flag : flags)
+      EXPECT_TRUE(std::regex_search(r.output, std::regex("[\\s,]" + flag + "\\b"))) << sub << " " << flag;
   }
+  EXPECT_EQ(taut("plugins --help").output.find("--path "), std::string::npos);  // hidden alias
+  const CliRun top = taut("--help");
+  EXPECT_EQ(top.code, 0);
+  for (const char* sub : {"plan", "validate", "plugins", "slice"})
+    EXPECT_TRUE(std::regex_search(top.output, std::regex(std::string("\\n\\s+") + sub + "\\s"))) << sub;
   const CliRun none = taut("");
   EXPECT_EQ(none.code, 33) << none.output;
 }
@@ -176,7 +142,7 @@ TEST_F(Cli, PluginErrorsAreBandedAndNamed) {
 }
 
 TEST_F(Cli, PluginsListsKindsTypesAndRefusedFiles) {
-  const CliRun r = taut("plugins --path " + kMocks);
+  const CliRun r = taut("plugins --plugin-path " + kMocks);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(std::regex_search(r.output, std::regex("generator\\s+pibt8\\s+1\\s+\\S+taut_pibt8\\.so")))
       << r.output;

@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <regex>
+
+#include "common/io_helpers.hpp"
 
 namespace {
 
@@ -62,7 +66,61 @@ TEST(PipelineConfig, StructuralErrors) {
   EXPECT_NE(m2.find("no [missing] table"), std::string::npos) << m2;
   auto [c3, m3] = error_of(kHeader + "stages = [\"generator\"]\n[generator]\nkind = 1\n");
   EXPECT_EQ(c3, taut::Code::ConfigError);
-  EXPECT_NE(m3.find("type"), std::string::npos);
+  EXPECT_TRUE(std::regex_search(
+      m3, std::regex("^test\\.toml:4:\\d+: generator\\.type: every stage needs type = ")))
+      << m3;
+}
+
+TEST(PipelineConfig, LogLevelsIncludingCriticalAndTheMessageListsThemAll) {
+  for (const char* level : {"trace", "debug", "info", "warn", "error", "critical", "off"}) {
+    auto [code, msg] = error_of(kHeader + "stages = [\"g\"]\nlog_level = \"" + level +
+                                "\"\n[g]\ntype = \"mock_line\"\nlog_level = \"" + level + "\"\n");
+    EXPECT_EQ(code, taut::Code::Ok) << level << ": " << msg;
+  }
+  auto [code, msg] = error_of(kHeader + "stages = [\"g\"]\n[g]\ntype = \"mock_line\"\nlog_level = \"loud\"\n");
+  EXPECT_EQ(code, taut::Code::ConfigError);
+  EXPECT_TRUE(std::regex_search(msg, std::regex("^test\\.toml:6:1: g\\.log_level: must be one of trace, "
+                                                "debug, info, warn, error, critical, off$")))
+      << msg;
+}
+
+TEST(PipelineConfig, AMissingPluginPathFolderIsAConfigError) {
+  auto [code, msg] = error_of("[pipeline]\nplugin_path = [\"no/such/folder\"]\nstages = [\"g\"]\n"
+                              "[g]\ntype = \"mock_line\"\n");
+  EXPECT_EQ(code, taut::Code::ConfigError);
+  EXPECT_TRUE(std::regex_search(msg, std::regex("^test\\.toml:2:1: pipeline\\.plugin_path: 'no/such/folder' "
+                                                "is not a folder")))
+      << msg;
+}
+
+TEST(PipelineConfig, PluginPathIsRelativeToTheConfigFile) {
+  // dir/cfg/p.toml says plugin_path = ["../plugins"]: dir/plugins holds a
+  // copy of a mock plugin; ../plugins from the working folder holds nothing.
+  const taut::test_support::TempDir dir("taut_pipeline");
+  ASSERT_FALSE(std::filesystem::exists("../plugins/taut_mock_good.so"));
+  std::filesystem::create_directories(dir.path() / "plugins");
+  std::filesystem::create_directories(dir.path() / "cfg");
+  std::filesystem::copy_file(std::string(TAUT_MOCK_PLUGIN_DIR) + "/taut_mock_good.so",
+                             dir.path() / "plugins" / "taut_mock_good.so");
+  const std::string cfg = dir.write("cfg/p.toml", "[pipeline]\nplugin_path = [\"../plugins\"]\n"
+                                                  "stages = [\"g\"]\n[g]\ntype = \"mock_line\"\n");
+  taut::Registry registry;
+  taut::Pipeline p = taut::Pipeline::from_file(cfg, registry);
+  EXPECT_EQ(p.stage_ids().back(), "g");
+  ASSERT_NE(registry.find("mock_line"), nullptr);
+  EXPECT_NE(registry.find("mock_line")->file.find(dir.path().string()), std::string::npos);
+}
+
+TEST(PipelineConfig, ADirectoryIsNotAConfig) {
+  const taut::test_support::TempDir dir("taut_pipeline");
+  taut::Registry registry;
+  try {
+    taut::Pipeline::from_file(dir.path().string(), registry);
+    ADD_FAILURE() << "no error";
+  } catch (const taut::Error& e) {
+    EXPECT_EQ(e.code(), taut::Code::ConfigError);
+    EXPECT_EQ(std::string(e.what()), dir.path().string() + ": is a directory, not a pipeline file");
+  }
 }
 
 TEST(PipelineConfig, UnknownPluginTypeIsAPluginErrorWithPosition) {
@@ -152,6 +210,92 @@ TEST(PipelineRun, AGeneratorClaimingGoalsItDidNotReachIsRefused) {
   EXPECT_EQ(r.status.code, taut::Code::PluginError) << r.status.describe();
   EXPECT_EQ(r.status.stage, "gen");
   EXPECT_FALSE(r.solved);
+}
+
+// A smoother or resolver that fails leaves trajectories nobody validated:
+// never validated, never solved, the stage named, its code kept.
+TEST(PipelineRun, AFailingSmootherOrResolverIsNeverValidated) {
+  for (const char* type : {"mock_failing_smoother", "mock_failing_resolver"}) {
+    taut::Pipeline p = make(kHeader + "stages = [\"gen\", \"late\"]\n[gen]\ntype = \"mock_line\"\n"
+                                      "[late]\ntype = \"" + type + "\"\n");
+    Instance in;
+    const taut::PipelineResult r = p.run(in.grid, in.query, taut::Deadline::never());
+    EXPECT_EQ(r.status.code, taut::Code::NoSolution) << type;
+    EXPECT_EQ(r.status.stage, "late");
+    EXPECT_FALSE(r.validated) << type;
+    EXPECT_FALSE(r.solved) << type;
+  }
+}
+
+TEST(PipelineRun, AGeneratorThatGivesUpLeavesAValidatedPartialPlan) {
+  taut::Pipeline p = make(kHeader + "stages = [\"gen\"]\n[gen]\ntype = \"mock_line\"\nmax_steps = 2\n");
+  Instance in;
+  const taut::PipelineResult r = p.run(in.grid, in.query, taut::Deadline::never());
+  EXPECT_EQ(r.status.code, taut::Code::NoSolution) << r.status.describe();
+  EXPECT_TRUE(r.validated);
+  EXPECT_FALSE(r.solved);
+  EXPECT_DOUBLE_EQ(r.stats.at("makespan"), 2.0);
+}
+
+TEST(PipelineRun, ChainedSmoothersAndResolversRunInOrderOnEachOthersOutput) {
+  taut::Pipeline p = make(kHeader +
+                          "stages = [\"gen\", \"s1\", \"s2\", \"r1\", \"r2\"]\n[gen]\ntype = \"mock_line\"\n"
+                          "[s1]\ntype = \"mock_chain_smoother\"\ntag = 1\n"
+                          "[s2]\ntype = \"mock_chain_smoother\"\ntag = 2\n"
+                          "[r1]\ntype = \"mock_chain_resolver\"\ntag = 3\n"
+                          "[r2]\ntype = \"mock_chain_resolver\"\ntag = 4\n");
+  Instance in;
+  const taut::PipelineResult r = p.run(in.grid, in.query, taut::Deadline::never());
+  ASSERT_TRUE(r.status.ok()) << r.status.describe();
+  EXPECT_DOUBLE_EQ(r.stats.at("chain"), 1234.0);   // each ran once, in order
+  EXPECT_DOUBLE_EQ(r.stats.at("makespan"), 6.0 + 4.0);  // each saw the one before's waits
+  ASSERT_EQ(r.timings.size(), 6u);
+  EXPECT_EQ(r.timings[2].stage, "s2");
+  EXPECT_EQ(r.timings[4].stage, "r2");
+}
+
+TEST(PipelineRun, TheTomlTimeLimitStopsTheRun) {
+  taut::Pipeline p = make(kHeader + "stages = [\"gen\"]\ntime_limit = 1e-9\n[gen]\ntype = \"mock_line\"\n");
+  Instance in;
+  const taut::PipelineResult r = p.run(in.grid, in.query, p.deadline());
+  EXPECT_EQ(r.status.code, taut::Code::Timeout) << r.status.describe();
+  EXPECT_EQ(r.status.stage, "gen");
+  EXPECT_FALSE(r.validated);
+  try {
+    p.build_graph({"maps/random-32-32-20.map"}, p.deadline());
+    ADD_FAILURE() << "build_graph ignored the deadline";
+  } catch (const taut::Error& e) {
+    EXPECT_EQ(e.code(), taut::Code::Timeout) << e.what();
+  }
+}
+
+TEST(PipelineRun, SetTimeLimitOverridesTheTomlInBothDirections) {
+  Instance in;
+  taut::Pipeline longer = make(kHeader + "stages = [\"gen\"]\ntime_limit = 1e-9\n[gen]\ntype = \"mock_line\"\n");
+  longer.set_time_limit(60.0);
+  EXPECT_TRUE(longer.run(in.grid, in.query, longer.deadline()).status.ok());
+  EXPECT_EQ(longer.build_graph({"maps/random-32-32-20.map"}, longer.deadline()).width(), 32);
+  taut::Pipeline shorter = make(kHeader + "stages = [\"gen\"]\ntime_limit = 60.0\n[gen]\ntype = \"mock_line\"\n");
+  shorter.set_time_limit(1e-9);
+  EXPECT_EQ(shorter.run(in.grid, in.query, shorter.deadline()).status.code, taut::Code::Timeout);
+  for (double bad : {0.0, -1.0, std::nan("")})
+    EXPECT_THROW(shorter.set_time_limit(bad), taut::Error) << bad;
+  EXPECT_NO_THROW(shorter.set_time_limit(std::numeric_limits<double>::infinity()));
+}
+
+TEST(PipelineRun, ARaisedCancelFlagStopsTheRunAsCancelled) {
+  taut::Pipeline p = make(kHeader + "stages = [\"gen\"]\n[gen]\ntype = \"mock_line\"\n");
+  std::atomic<bool> cancel{true};
+  Instance in;
+  const taut::PipelineResult r = p.run(in.grid, in.query, p.deadline(&cancel));
+  EXPECT_EQ(r.status.code, taut::Code::Cancelled) << r.status.describe();
+  EXPECT_FALSE(r.validated);
+  try {
+    p.build_graph({"maps/random-32-32-20.map"}, p.deadline(&cancel));
+    ADD_FAILURE() << "build_graph ignored the cancel flag";
+  } catch (const taut::Error& e) {
+    EXPECT_EQ(e.code(), taut::Code::Cancelled) << e.what();
+  }
 }
 
 TEST(PipelineRun, BadQueryIsAnInputError) {

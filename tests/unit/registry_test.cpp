@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/io_helpers.hpp"
 #include "taut/plugin/configuration_generator.hpp"
 
 namespace {
@@ -136,6 +137,22 @@ TEST(Registry, SearchPathHonoursTheEnvironment) {
   EXPECT_EQ(path[0], "/nonexistent/a");
   EXPECT_EQ(path[1], "/nonexistent/b");
   EXPECT_EQ(path.back(), taut::default_plugin_dir());
+}
+
+// Two modules naming one type: the first found keeps it, the second is
+// listed as refused with the reason, whichever order they were scanned in.
+TEST(Registry, ADuplicatePluginTypeIsRefusedAndTheFirstKept) {
+  const taut::test_support::TempDir dir("taut_registry");
+  const std::string copy = dir.file("taut_mock_good_again.so");
+  std::filesystem::copy_file(mock("mock_good"), copy);
+  taut::Registry r;
+  r.load(mock("mock_good"));
+  r.load(copy);
+  ASSERT_NE(r.find("mock_line"), nullptr);
+  EXPECT_NE(r.find("mock_line")->file.find(std::string(TAUT_MOCK_PLUGIN_DIR)), std::string::npos);
+  EXPECT_EQ(reason_for(r, "taut_mock_good_again.so"),
+            "type 'mock_line' is already provided by " + mock("mock_good"));
+  EXPECT_NE(r.create<taut::ConfigurationGenerator>("mock_line"), nullptr);
 }
 
 }  // namespace

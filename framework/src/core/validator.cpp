@@ -1,4 +1,4 @@
-// The validator (DESIGN.md section 1): exact continuous-time disk-disk tests
+// The validator (the model of README.md): exact continuous-time disk-disk tests
 // on common linear pieces, candidate pairs from a spatial hash over time
 // windows, and disk-obstacle clearance of every piece.
 //

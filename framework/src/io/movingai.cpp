@@ -111,7 +111,7 @@ Grid read_movingai_map(const std::string& path) {
   return parse_movingai_map(io_detail::read_text_file(path), path);
 }
 
-void write_movingai_map(const Grid& grid, const std::string& path) {
+std::string movingai_map_text(const Grid& grid) {
   std::string text = "type octile\nheight " + std::to_string(grid.height()) + "\nwidth " +
                      std::to_string(grid.width()) + "\nmap\n";
   text.reserve(text.size() + grid.size() + grid.height());
@@ -119,7 +119,11 @@ void write_movingai_map(const Grid& grid, const std::string& path) {
     for (int x = 0; x < grid.width(); ++x) text += grid.free(x, y) ? '.' : '@';
     text += '\n';
   }
-  write_file_atomically(path, text);
+  return text;
+}
+
+void write_movingai_map(const Grid& grid, const std::string& path) {
+  write_file_atomically(path, movingai_map_text(grid));
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& source) {

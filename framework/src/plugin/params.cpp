@@ -1,5 +1,6 @@
 #include "taut/plugin/params.hpp"
 
+#include <filesystem>
 #include <sstream>
 
 #include "params_impl.hpp"
@@ -80,6 +81,14 @@ std::string Params::get_string(std::string_view key, std::string fallback) const
   if (!n) return fallback;
   if (auto v = n->value_exact<std::string>()) return *v;
   fail(key, "must be a string");
+}
+
+std::string Params::get_path(std::string_view key, std::string fallback) const {
+  const std::string value = get_string(key, std::move(fallback));
+  const std::filesystem::path p(value);
+  if (value.empty() || p.is_absolute()) return value;
+  const std::filesystem::path base = std::filesystem::path(impl_->source).parent_path();
+  return base.empty() ? value : (base / p).lexically_normal().string();
 }
 
 std::vector<std::string> Params::get_strings(std::string_view key) const {

@@ -12,7 +12,7 @@ namespace {
 class MovingAiSource : public GraphSource {
  public:
   Status configure(const Params& params) override {
-    file_ = params.get_string("file", "");
+    file_ = params.get_path("file", "");
     return Status::success();
   }
 

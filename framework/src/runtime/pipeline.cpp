@@ -3,6 +3,8 @@
 #include "taut/runtime/pipeline.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -78,6 +80,22 @@ std::string check_raw_plan(const Query& q, const DiscretePlan& raw) {
   return {};
 }
 
+// Timeout or Cancelled once the deadline has passed, naming what was next.
+Status deadline_status(const Deadline& d, const std::string& stage) {
+  Status st = Status::error(d.cancelled() ? Code::Cancelled : Code::Timeout,
+                            d.cancelled() ? "cancelled before this stage"
+                                          : "time limit reached before this stage");
+  st.stage = stage;
+  return st;
+}
+
+// A stage that stopped at an expired deadline reports Timeout; a raised
+// cancel flag makes it Cancelled whatever the plugin said.
+Status after_deadline(Status st, const Deadline& d) {
+  if (st.code == Code::Timeout && d.cancelled()) st.code = Code::Cancelled;
+  return st;
+}
+
 }  // namespace
 
 Pipeline::Pipeline(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -90,6 +108,10 @@ Pipeline Pipeline::from_string(const std::string& toml, const std::string& sourc
 }
 
 Pipeline Pipeline::from_file(const std::string& path, Registry& registry) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw Error(Code::ConfigError, path + ": is a directory, not a pipeline file");
+  if (!std::filesystem::exists(path, ec)) throw Error(Code::ConfigError, path + ": no such file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(Code::ConfigError, path + ": cannot open");
   std::stringstream ss;
@@ -98,6 +120,16 @@ Pipeline Pipeline::from_file(const std::string& path, Registry& registry) {
 }
 
 const PipelineSettings& Pipeline::settings() const { return impl_->settings; }
+
+void Pipeline::set_time_limit(double seconds) {
+  if (!(seconds > 0.0))  // NaN too
+    throw Error(Code::UsageError, "time limit must be a positive number of seconds");
+  impl_->settings.time_limit = seconds;
+}
+
+Deadline Pipeline::deadline(const std::atomic<bool>* cancel) const {
+  return Deadline::in_seconds(impl_->settings.time_limit, cancel);
+}
 
 std::vector<std::string> Pipeline::stage_ids() const {
   std::vector<std::string> ids{impl_->graph_id};
@@ -109,15 +141,22 @@ bool Pipeline::has_graph_stage() const { return impl_->has_graph_stage; }
 
 Grid Pipeline::build_graph(const GraphRequest& request, const Deadline& deadline) {
   Grid grid;
-  Status st = guarded(impl_->graph_id, "graph",
-                      [&] { return impl_->graph->build(request, grid, deadline); });
+  Status st = deadline.expired() ? deadline_status(deadline, impl_->graph_id)
+                                 : guarded(impl_->graph_id, "graph",
+                                           [&] { return impl_->graph->build(request, grid, deadline); });
+  // A source that finished after the deadline still counts as late.
+  if (st.ok() && deadline.expired()) {
+    st = deadline_status(deadline, impl_->graph_id);
+    st.message = deadline.cancelled() ? "cancelled while building the graph"
+                                      : "time limit reached while building the graph";
+  }
+  st = after_deadline(st, deadline);
   if (!st.ok()) throw Error(st.code, st.describe());
   return grid;
 }
 
-PipelineResult Pipeline::run(const Grid& grid, const Query& query, const Deadline& outer) {
+PipelineResult Pipeline::run(const Grid& grid, const Query& query, const Deadline& deadline) {
   const auto t_start = Clock::now();
-  const Deadline deadline = outer.within(impl_->settings.time_limit);
   PipelineResult r;
   const Problem problem{grid, query};
   auto finish = [&] {
@@ -132,6 +171,10 @@ PipelineResult Pipeline::run(const Grid& grid, const Query& query, const Deadlin
   }
   bool have_trajectories = false;
   for (Stage& s : impl_->stages) {
+    if (deadline.expired()) {
+      r.status = deadline_status(deadline, s.id);
+      return finish();
+    }
     const auto t0 = Clock::now();
     Status st;
     if (s.kind == PluginKind::Generator) {
@@ -162,7 +205,7 @@ PipelineResult Pipeline::run(const Grid& grid, const Query& query, const Deadlin
     }
     r.timings.push_back({s.id, ms_since(t0)});
     if (!st.ok()) {
-      r.status = st;
+      r.status = after_deadline(st, deadline);
       return finish();
     }
   }
@@ -188,6 +231,7 @@ PipelineResult Pipeline::run(const Grid& grid, const Query& query, const Deadlin
   r.stats["makespan"] = makespan;
   r.stats["sum_of_costs"] = soc;
   r.stats["length"] = length;
+  r.validated = r.validation.ok();
 
   if (!r.validation.ok()) {
     r.status = Status{Code::InvalidPlan, describe_failure(r.validation), "validate"};

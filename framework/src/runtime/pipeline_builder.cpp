@@ -1,5 +1,6 @@
 // Reads a pipeline TOML file: the [pipeline] table, then one table per stage
 // instance, each configured by its plugin. Every error names file:line:col.
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -27,11 +28,15 @@ std::shared_ptr<spdlog::logger> make_logger(const std::string& name, const std::
   return logger;
 }
 
-const std::set<std::string> kLogLevels = {"trace", "debug", "info", "warn", "error", "critical", "off"};
+const std::vector<std::string> kLogLevels = {"trace", "debug", "info", "warn", "error", "critical", "off"};
 
 std::string read_log_level(const Params& p, const std::string& fallback) {
   std::string level = p.get_string("log_level", fallback);
-  if (!kLogLevels.count(level)) p.fail("log_level", "must be one of trace, debug, info, warn, error, off");
+  if (std::find(kLogLevels.begin(), kLogLevels.end(), level) == kLogLevels.end()) {
+    std::string all;
+    for (const std::string& l : kLogLevels) all += (all.empty() ? "" : ", ") + l;
+    p.fail("log_level", "must be one of " + all);
+  }
   return level;
 }
 
@@ -46,9 +51,14 @@ std::vector<std::string> read_settings(const Params& p, PipelineSettings& s, Reg
   if (!(s.time_limit > 0.0)) p.fail("time_limit", "must be positive (seconds)");
   s.log_level = read_log_level(p, s.log_level);
   const std::filesystem::path base = std::filesystem::path(source).parent_path();
-  for (const std::string& dir : p.get_strings("plugin_path"))
-    registry.add_search_path(std::filesystem::path(dir).is_absolute() ? std::filesystem::path(dir)
-                                                                      : base / dir);
+  for (const std::string& dir : p.get_strings("plugin_path")) {
+    const std::filesystem::path folder =
+        std::filesystem::path(dir).is_absolute() ? std::filesystem::path(dir) : base / dir;
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec))
+      p.fail("plugin_path", "'" + folder.string() + "' is not a folder");
+    registry.add_search_path(folder);
+  }
   for (const std::string& key : p.unread_keys()) p.fail(key, "unknown key in [pipeline]");
   return stages;
 }

@@ -2,9 +2,12 @@
 // brute-force disk test on random non-square grids.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cmath>
 #include <random>
 
 #include "inflation.hpp"
+#include "taut/core/status.hpp"
 
 namespace taut::octomap_slice {
 namespace {
@@ -85,6 +88,36 @@ TEST(OctomapSliceInflation, MatchesBruteForceOnRandomGrids) {
     }
     EXPECT_EQ(got, expected) << "trial " << trial;
   }
+}
+
+TEST(OctomapSliceInflation, HonoursTheDeadlineAndTheCancelFlag) {
+  World w = single_obstacle(300, 200, 10, 10);
+  const Deadline past = Deadline::in_seconds(-1.0);
+  try {
+    inflate_obstacles(w.grid, w.states, 5.0, past);
+    ADD_FAILURE() << "the deadline was ignored";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Code::Timeout);
+  }
+  std::atomic<bool> cancel{true};
+  try {
+    inflate_obstacles(w.grid, w.states, 5.0, Deadline::in_seconds(600, &cancel));
+    ADD_FAILURE() << "the cancel flag was ignored";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Code::Cancelled);
+  }
+}
+
+TEST(OctomapSliceInflation, ARadiusBeyondTheGridBlocksEveryCell) {
+  for (double radius : {1e6, 1e300}) {
+    World w = single_obstacle(37, 11, 36, 0);  // a corner: the far corner is sqrt(36^2 + 10^2) away
+    EXPECT_EQ(inflate_obstacles(w.grid, w.states, radius), 37u * 11u - 1u);
+    EXPECT_EQ(w.grid.free_count(), 0u);
+  }
+  World w = single_obstacle(37, 11, 36, 0);
+  inflate_obstacles(w.grid, w.states, std::sqrt(36.0 * 36 + 10 * 10) - 1e-3);
+  EXPECT_EQ(w.grid.free_count(), 1u);  // all but the far corner
+  EXPECT_TRUE(w.grid.free(0, 10));
 }
 
 }  // namespace

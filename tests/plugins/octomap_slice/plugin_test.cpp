@@ -179,11 +179,19 @@ TEST_F(OctomapSlicePlugin, BadFilesAreInputErrors) {
 
 TEST_F(OctomapSlicePlugin, GraphStageOfTheOctomapPipeline) {
   if (!registry_.has("pibt8")) GTEST_SKIP() << "pibt8 is not built in this tree";
+  // From another folder: the config's `file` is relative to the config.
   const auto cwd = std::filesystem::current_path();
-  std::filesystem::current_path(TAUT_SOURCE_DIR);
-  Pipeline pipeline = Pipeline::from_file("configs/octomap.toml", registry_);
-  EXPECT_TRUE(pipeline.has_graph_stage());
-  const Grid grid = pipeline.build_graph({}, Deadline::never());
+  TempDir elsewhere;
+  std::filesystem::current_path(elsewhere.path());
+  ASSERT_FALSE(std::filesystem::exists("maps/geb079.bt"));
+  Grid grid;
+  try {
+    Pipeline pipeline = Pipeline::from_file(TAUT_SOURCE_DIR "/configs/octomap.toml", registry_);
+    EXPECT_TRUE(pipeline.has_graph_stage());
+    grid = pipeline.build_graph({}, Deadline::never());
+  } catch (const Error& e) {
+    ADD_FAILURE() << e.what();
+  }
   std::filesystem::current_path(cwd);
   EXPECT_EQ(grid.width(), 487);
   EXPECT_EQ(grid.height(), 187);

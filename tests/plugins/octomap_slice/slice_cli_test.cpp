@@ -154,10 +154,63 @@ TEST_F(SliceCommand, BadInputWritesNothing) {
   expect_failure("--octomap '" + text + "'" + band, 30, "not an OctoMap file");
   expect_failure("--octomap '" + in.file("colour.ot") + "'" + band, 30, "ColorOcTree");
   expect_failure("--octomap '" + in.file("empty.bt") + "'" + band, 30, "empty");
-  expect_failure("--octomap '" + kGeb079 + "' --z-min 1.8 --z-max 0.1", 31, "--z-min");
-  expect_failure("--octomap '" + kGeb079 + "'" + band + " --resolution 0.1", 31, "--resolution");
+  octomap::ColorOcTree colour_bt(0.1);
+  colour_bt.updateNode(octomap::point3d(0.05f, 0.05f, 0.5f), true);
+  ASSERT_TRUE(colour_bt.writeBinary(in.file("colour.bt")));
+  expect_failure("--octomap '" + in.file("colour.bt") + "'" + band, 30,
+                 "holds a ColorOcTree; octomap_slice reads OcTree maps only");
   expect_failure("--octomap '" + kGeb079 + "'" + band + " --unknown maybe", 33, "--unknown");
   expect_failure("--octomap '" + kGeb079 + "' --z-min 0.1", 33, "--z-max");
+}
+
+// Every mistake in the flags is a usage error (33) in one short line,
+// whether the command line or the plugin notices it.
+TEST_F(SliceCommand, FlagMistakesAreUsageErrorsInOneShortLine) {
+  const std::string file = "--octomap '" + kGeb079 + "'";
+  const std::string band = " --z-min 0.1 --z-max 1.8";
+  const std::pair<std::string, std::string> cases[] = {
+      {file + " --z-min 1.8 --z-max 0.1", "--z-min (1.8) must be below --z-max (0.1)"},
+      {file + " --z-min 1 --z-max 1", "--z-min (1.0) must be below --z-max (1.0)"},
+      {file + band + " --resolution 0", "--resolution must be a positive number of metres"},
+      {file + band + " --resolution -0.16", "--resolution must be a positive number of metres"},
+      {file + band + " --inflate -1", "--inflate must be zero or a positive number of metres"},
+      {file + band + " --min-occupied 0", "--min-occupied must be a positive number of voxels"},
+      {file + band + " --resolution 0.1", "--resolution"},  // not a multiple of 0.08
+  };
+  for (const auto& [args, what] : cases) {
+    expect_failure(args, 33, what);
+    const CliRun r = taut("slice " + args + " --out '" + scratch_.file("x.map") + "'");
+    EXPECT_LT(r.err.size(), 160u) << r.err;
+  }
+}
+
+TEST_F(SliceCommand, HugeInflationIsBoundedAndBlocksEverything) {
+  TempDir out;
+  const CliRun r = taut("slice --octomap '" + kGeb079 + "' --z-min 0.1 --z-max 1.8 --inflate 1e6 --out '" +
+                        out.file("f.map") + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Grid g = read_movingai_map(out.file("f.map"));
+  EXPECT_EQ(g.width(), 487);
+  EXPECT_EQ(g.free_count(), 0u);
+}
+
+// Old F.map, F.json and F.pgm, and a folder named F.yaml: the slice cannot
+// write F.yaml, so it writes nothing and every old file stays as it was.
+TEST_F(SliceCommand, AFailedWriteKeepsEveryOldOutputFile) {
+  TempDir out;
+  const std::vector<std::string> files = {"f.map", "f.json", "f.pgm"};
+  for (const std::string& f : files) out.write(f, "old " + f);
+  std::filesystem::create_directories(out.path() / "f.yaml");
+  const CliRun r = taut("slice --octomap '" + kGeb079 + "' --z-min 0.1 --z-max 1.8 --out '" +
+                        out.file("f.map") + "'");
+  EXPECT_EQ(r.code, 30) << r.err;
+  EXPECT_NE(r.err.find("f.yaml: cannot write: is a directory"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  for (const std::string& f : files) EXPECT_EQ(read_bytes(out.file(f)), "old " + f) << f;
+  EXPECT_TRUE(std::filesystem::is_directory(out.path() / "f.yaml"));
+  std::size_t entries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(out.path())) entries += e.exists();
+  EXPECT_EQ(entries, 4u);  // no temporary file left behind
 }
 
 }  // namespace

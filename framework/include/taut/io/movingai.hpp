@@ -14,6 +14,7 @@ namespace taut {
 TAUT_API Grid read_movingai_map(const std::string& path);
 TAUT_API Grid parse_movingai_map(const std::string& text, const std::string& source);
 TAUT_API void write_movingai_map(const Grid& grid, const std::string& path);  // atomic
+TAUT_API std::string movingai_map_text(const Grid& grid);  // what write_movingai_map writes
 
 struct ScenarioEntry {
   int bucket = 0;

@@ -9,6 +9,7 @@
 // add fields and never rename these.
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "taut/core/grid.hpp"
@@ -40,5 +41,9 @@ TAUT_API PlanFile read_plan_file(const std::string& path);
 // Writes `text` to `path` atomically (temporary file in the same folder,
 // flushed, then renamed). Throws Error(InputError) on failure.
 TAUT_API void write_file_atomically(const std::string& path, const std::string& text);
+// Writes several files all or nothing: each to a temporary file first, then
+// renamed into place; if any step fails every target keeps its old content
+// (or stays absent) and Error(InputError) names the file that failed.
+TAUT_API void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
 }  // namespace taut

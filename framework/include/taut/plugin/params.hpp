@@ -32,6 +32,10 @@ class TAUT_API Params {
   bool get_bool(std::string_view key, bool fallback) const;
   std::string get_string(std::string_view key, std::string fallback) const;
   std::vector<std::string> get_strings(std::string_view key) const;
+  // A string naming a file or folder: a relative one is taken relative to the
+  // folder of the TOML file the table came from (unchanged for from_toml
+  // text and for sources without a folder).
+  std::string get_path(std::string_view key, std::string fallback) const;
 
   // "file:line:col" of a key (or of the table if the key is absent).
   std::string where(std::string_view key) const;

@@ -4,7 +4,7 @@
 //   [pipeline]
 //   stages = ["graph", "generator", "smoother", "resolver"]   # instance ids
 //   radius = 0.35          # default agent radius (the CLI may override)
-//   time_limit = 60.0      # seconds for the whole run
+//   time_limit = 60.0      # seconds for the whole run (set_time_limit overrides)
 //   log_level = "warn"
 //   plugin_path = []       # extra plugin folders, relative to the file
 //
@@ -15,6 +15,11 @@
 // Stage kinds must come in the order graph? generator smoother* resolver*.
 // Stages run in order; the first failure stops the run and names the stage.
 // The validator runs last and a plan that fails it is never reported solved.
+//
+// One deadline per run: deadline() starts it from time_limit (the TOML's, or
+// set_time_limit's, which wins in both directions); build_graph and run take
+// it as it is and stop with Timeout (or Cancelled when its flag is raised)
+// once it has passed, checking before every stage and inside each.
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,6 +41,9 @@ struct StageTiming {
 struct PipelineResult {
   Status status;      // Ok iff solved
   bool solved = false;  // every agent at its goal and the plan validated
+  // Every stage ran and the validator passed the trajectories: only then is
+  // the plan usable (solved, or a partial plan when the generator gave up).
+  bool validated = false;
   DiscretePlan raw;
   std::vector<Trajectory> trajectories;
   Stats stats;
@@ -62,12 +70,20 @@ class TAUT_API Pipeline {
   ~Pipeline();
 
   const PipelineSettings& settings() const;
+  // Replaces the TOML's time_limit (seconds, > 0; infinity for none). Throws
+  // Error(UsageError) for anything else, NaN included.
+  void set_time_limit(double seconds);
+  // The run's deadline: time_limit seconds from now, cancelled early when
+  // `cancel` is raised (e.g. by Ctrl-C).
+  Deadline deadline(const std::atomic<bool>* cancel = nullptr) const;
   std::vector<std::string> stage_ids() const;
   bool has_graph_stage() const;
 
   // Runs the graph stage (the built-in MovingAI source when there is none).
+  // Throws Error (the stage's code, Timeout or Cancelled) when it fails.
   Grid build_graph(const GraphRequest& request, const Deadline& deadline);
   // Runs generator, smoothers and resolvers on one query, then validates.
+  // `deadline` is the whole run's (see deadline()); it is not shortened.
   PipelineResult run(const Grid& grid, const Query& query, const Deadline& deadline);
 
   struct Impl;
