@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "taut/runtime/module_check.hpp"
+#include "plugin_path_option.hpp"
 #include "taut/runtime/registry.hpp"
 
 namespace taut::cli {
@@ -14,6 +15,7 @@ namespace {
 struct PluginsOptions {
   std::vector<std::string> paths;
   std::string check;
+  std::vector<std::string> old_paths;  // --path, the old spelling
 };
 
 // Exit 0 if this taut would load the module, 32 (plugin error) if not.
@@ -47,7 +49,8 @@ int run_check(const std::string& file) {
 int run_plugins(const PluginsOptions& o) {
   if (!o.check.empty()) return run_check(o.check);
   Registry registry;
-  for (const std::string& p : o.paths) registry.add_search_path(p);
+  add_plugin_paths(registry, o.paths);
+  add_plugin_paths(registry, o.old_paths);
   registry.scan();
   std::cout << "search path:";
   for (const auto& p : registry.search_path()) std::cout << ' ' << p.string();
@@ -67,10 +70,11 @@ void add_plugins_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<PluginsOptions>();
   CLI::App* cmd = app.add_subcommand("plugins", "List the plugins found (kind, type, ABI, file) and the "
                                                 "files refused, with the reason");
-  cmd->add_option("--path", o->paths, "extra plugin folder to search (repeatable)");
   cmd->add_option("--check", o->check,
                   "print one module's descriptor (kind, type, ABI, fingerprint) and whether this taut "
                   "loads it (exit 0) or refuses it, and why (exit 32)");
+  add_plugin_path_option(cmd, o->paths);
+  cmd->add_option("--path", o->old_paths)->group("");  // hidden alias of --plugin-path
   cmd->callback([o, &exit_code] { exit_code = run_plugins(*o); });
 }
 

@@ -18,6 +18,8 @@ if(Python3_Interpreter_FOUND)
     set_tests_properties(IndependentCheck.${map} PROPERTIES TIMEOUT 600)
   endforeach()
 endif()
+taut_add_test(integration_cli_limits_test SOURCES cli_limits_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
+add_dependencies(integration_cli_limits_test taut_cli)
 
 # Memory limits of the map and OctoMap readers, in process and through the CLI.
 if(TARGET taut_octomap_slice_core)
