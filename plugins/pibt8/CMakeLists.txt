@@ -3,6 +3,7 @@ taut_add_plugin(pibt8 SOURCES
   distance_table.cpp
   grid_moves.cpp
   lacam.cpp
+  lacam_star.cpp
   move_table.cpp
   pibt.cpp
   pibt8.cpp

@@ -1,6 +1,7 @@
 #include "lacam.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <string>
 
 #include "splitmix.hpp"
@@ -30,7 +31,7 @@ Lacam::HighNode* Lacam::find(const Configuration& c, std::uint64_t h) const {
   return nullptr;
 }
 
-Lacam::HighNode* Lacam::add(Configuration c, PriorityValues p, const HighNode* parent) {
+Lacam::HighNode* Lacam::add(Configuration c, PriorityValues p, HighNode* parent) {
   if (nodes_.size() >= buckets_.size()) {  // keep the load factor below one
     std::vector<HighNode*> bigger(buckets_.size() * 2, nullptr);
     for (HighNode& n : nodes_) {
@@ -88,7 +89,8 @@ std::size_t Lacam::bytes() const {
   const std::size_t per_node =
       sizeof(HighNode) + goals_.size() * (sizeof(CellId) + sizeof(float)) + 2 * sizeof(void*);
   return nodes_.size() * per_node + lows_.size() * sizeof(LowNode) +
-         buckets_.size() * sizeof(HighNode*);
+         buckets_.size() * sizeof(HighNode*) +
+         std::size_t(edge_count_) * sizeof(std::pair<HighNode*, std::int64_t>);
 }
 
 void Lacam::trace(const HighNode* node, std::vector<Configuration>& out) {
@@ -99,34 +101,59 @@ void Lacam::trace(const HighNode* node, std::vector<Configuration>& out) {
 
 Status Lacam::search(const Configuration& starts, const LacamLimits& limits,
                      const Deadline& deadline, LacamResult& result) {
+  const auto t0 = std::chrono::steady_clock::now();
   result = {};
   nodes_.clear();
   lows_.clear();
+  edge_count_ = 0;
   std::fill(buckets_.begin(), buckets_.end(), nullptr);
-  std::vector<HighNode*> open{add(starts, priorities_.initial(), nullptr)};
+  const bool anytime = limits.anytime;
+  HighNode* root = add(starts, priorities_.initial(), nullptr);
+  if (anytime) root->h = heuristic(starts);
+  std::vector<HighNode*> open{root};
   const HighNode* best = open.back();
+  HighNode* goal = nullptr;  // anytime: the goal configuration once found
   const HighNode* ordered = nullptr;  // the node `order` belongs to
   std::vector<std::int32_t> order;
   Configuration next;
   Status status = Status::success();
   result.nodes = 1;
+  // Anytime: the goal's g as it was, to count improvements.
+  const auto note_improvement = [&](std::int64_t before) {
+    if (goal && goal->g < before) ++result.improvements;
+  };
 
   while (!open.empty()) {
     if (deadline.expired()) {
+      if (goal) break;  // the best plan so far is the answer
       status = Status::error(
           deadline.cancelled() ? Code::Cancelled : Code::Timeout,
           "deadline passed after " + std::to_string(result.nodes) + " configurations");
       break;
     }
+    if (goal && limits.improve_until.expired()) break;
+    // LaCAM*'s restarts (lacam3): now and then search on from the starts.
+    if (goal && (splitmix64(rng_) & 1023) == 0) open.push_back(root);
     if (limits.max_bytes > 0 && bytes() + open.size() * sizeof(HighNode*) > limits.max_bytes) {
-      result.out_of_budget = true;
+      result.out_of_budget = !goal;
       break;
     }
     HighNode& top = *open.back();
+    if (goal && top.g + top.h >= goal->g) {  // cannot improve the best plan
+      open.pop_back();
+      continue;
+    }
     if (top.at_goal == goals_.size()) {
       result.solved = true;
       best = &top;
-      break;
+      if (!anytime) break;
+      goal = &top;
+      result.first_cost = top.g;
+      result.first_solution_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      measure(goal, result.first_sum_of_costs, result.first_length);
+      open.pop_back();
+      continue;
     }
     if (top.depth >= limits.max_depth && limits.max_depth > 0) break;
     if (!top.head) {
@@ -149,20 +176,42 @@ Status Lacam::search(const Configuration& starts, const LacamLimits& limits,
     if (!pibt_.next(top.config, order, constraints_, next)) continue;
     const std::uint64_t h = hash_of(next);
     if (HighNode* known = find(next, h)) {  // seen: search on from there
+      if (anytime && known != &top) {
+        const std::int64_t c = edge_cost(top.config, known->config);
+        link(top, *known, c);
+        if (top.g + c < known->g) {
+          const std::int64_t before = goal ? goal->g : 0;
+          rewire(top, goal != nullptr, open, result);
+          note_improvement(before);
+        }
+      }
       if (known != &top) open.push_back(known);
       ++result.revisits;
       continue;
     }
     if (limits.max_nodes > 0 && result.nodes >= limits.max_nodes) {
-      result.out_of_budget = true;
+      result.out_of_budget = !goal;
       break;
     }
     PriorityValues p = top.priorities;
     priorities_.advance(p, next);
+    const std::int64_t c = anytime ? edge_cost(top.config, next) : 0;
     HighNode* child = add(next, std::move(p), &top);
     ++result.nodes;
-    if (child->at_goal >= best->at_goal) best = child;
+    if (child->at_goal >= best->at_goal && !goal) best = child;
+    if (anytime) {
+      child->g = top.g + c;
+      child->h = heuristic(child->config);
+      link(top, *child, c);
+      if (goal && child->g + child->h >= goal->g) continue;  // known, never searched
+    }
     open.push_back(child);
+  }
+  if (goal) {
+    best = goal;
+    result.cost = goal->g;
+    result.exhausted = open.empty();
+    measure(goal, result.sum_of_costs, result.length);
   }
   trace(best, result.path);
   result.bytes = bytes();

@@ -78,6 +78,8 @@ class Pibt {
             std::span<const Constraint> constraints, Configuration& to);
 
   std::size_t size() const { return goal_.size(); }
+  // Agent i's distance to its goal from c (the table's integer units).
+  std::uint32_t distance_to_goal(int i, CellId c) const { return distance(i, c); }
   // Agent i's candidates are ranked by `table` from now on.
   void set_table(int i, const DistanceTable* table);
 

@@ -58,6 +58,10 @@ Status Pibt8Generator::configure(const Params& params) {
   options_.search_mb = search_mb;
   options_.seed = params.get_int("seed", options_.seed);
   options_.table_cache_mb = cache_mb;
+  options_.anytime = params.get_bool("anytime", options_.anytime);
+  options_.anytime_seconds = params.get_double("anytime_seconds", options_.anytime_seconds);
+  if (!(options_.anytime_seconds >= 0.0))
+    params.fail("anytime_seconds", "must be >= 0 (0: until the time limit or max_nodes)");
   options_.clearing = params.get_bool("clearing", options_.clearing);
   options_.waiting = params.get_bool("waiting", options_.waiting);
   options_.swap = params.get_bool("swap", options_.swap);
@@ -120,6 +124,7 @@ Status Pibt8Generator::generate(const Problem& problem, DiscretePlan& out, const
                                 Stats& stats) {
   const Grid& grid = problem.grid;
   const Query& query = problem.query;
+  const auto t_begin = std::chrono::steady_clock::now();
   out.configs.clear();
   out.reached_goals = false;
   try {
@@ -149,8 +154,13 @@ Status Pibt8Generator::generate(const Problem& problem, DiscretePlan& out, const
   if (query.horizon == 0 && options_.search == Search::Lacam) {
     Lacam lacam(pibt, cache_.moves(), priorities, query.goals, seed);
     LacamResult result;
-    const LacamLimits limits{options_.max_steps, options_.max_nodes,
-                             std::size_t(options_.search_mb * 1048576.0)};
+    LacamLimits limits{options_.max_steps, options_.max_nodes,
+                       std::size_t(options_.search_mb * 1048576.0)};
+    limits.anytime = options_.anytime;
+    if (options_.anytime_seconds > 0.0)
+      limits.improve_until = Deadline(
+          t_begin + std::chrono::duration_cast<Deadline::Clock::duration>(
+                        std::chrono::duration<double>(options_.anytime_seconds)));
     status = lacam.search(query.starts, limits, deadline, result);
     if (result.out_of_budget)
       log().info("pibt8: LaCAM stopped at its budget ({} configurations, {:.0f} MB)", result.nodes,
@@ -161,6 +171,18 @@ Status Pibt8Generator::generate(const Problem& problem, DiscretePlan& out, const
     stats["lacam_revisits"] = double(result.revisits);
     stats["lacam_mb"] = double(result.bytes) / 1048576.0;
     stats["pibt_calls"] = double(result.pibt_calls);
+    if (options_.anytime && result.solved) {
+      stats["lacam_cost"] = double(result.cost);
+      stats["lacam_first_cost"] = double(result.first_cost);
+      stats["first_solution_ms"] = result.first_solution_ms;
+      stats["first_sum_of_costs"] = double(result.first_sum_of_costs);
+      stats["first_length"] = result.first_length;
+      stats["raw_sum_of_costs"] = double(result.sum_of_costs);
+      stats["raw_length"] = result.length;
+      stats["improvements"] = double(result.improvements);
+      stats["lacam_rewirings"] = double(result.rewirings);
+      stats["lacam_optimal"] = result.exhausted ? 1.0 : 0.0;
+    }
   } else {
     // Plain PIBT, one configuration per step: exactly `horizon` steps in a
     // window, else until every agent is at its goal or the step cap.

@@ -22,6 +22,11 @@ struct Pibt8Options {
   std::int64_t max_steps = 0;
   std::int64_t max_nodes = 0;  // LaCAM configurations; 0: no cap but search_mb
   double search_mb = 1024.0;   // LaCAM's memory budget
+  // LaCAM* (lacam.hpp): after the first solution, improve it for up to
+  // anytime_seconds from the start of generate() (0: until the deadline,
+  // max_nodes or search_mb).
+  bool anytime = false;
+  double anytime_seconds = 5.0;
   std::int64_t seed = 0;
   double table_cache_mb = 4096.0;  // every table, this query's included
   int table_threads = 0;          // threads building distance tables (0: one per core)
