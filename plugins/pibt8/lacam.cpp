@@ -210,6 +210,7 @@ Status Lacam::search(const Configuration& starts, const LacamLimits& limits,
   if (goal) {
     best = goal;
     result.cost = goal->g;
+    result.cost_bound = root->h;
     result.exhausted = open.empty();
     measure(goal, result.sum_of_costs, result.length);
   }

@@ -60,6 +60,7 @@ struct LacamResult {
   // Anytime mode (costs in the tables' units, see above):
   std::int64_t cost = 0;        // of the returned path, when solved
   std::int64_t first_cost = 0;  // of the first solution
+  std::int64_t cost_bound = 0;  // h of the starts: no plan costs less
   double first_solution_ms = 0.0;
   std::int64_t improvements = 0;  // times the best cost went down
   std::int64_t rewirings = 0;     // nodes whose parent changed

@@ -174,6 +174,7 @@ Status Pibt8Generator::generate(const Problem& problem, DiscretePlan& out, const
     if (options_.anytime && result.solved) {
       stats["lacam_cost"] = double(result.cost);
       stats["lacam_first_cost"] = double(result.first_cost);
+      stats["lacam_cost_bound"] = double(result.cost_bound);
       stats["first_solution_ms"] = result.first_solution_ms;
       stats["first_sum_of_costs"] = double(result.first_sum_of_costs);
       stats["first_length"] = result.first_length;

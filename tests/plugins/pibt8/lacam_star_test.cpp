@@ -133,6 +133,7 @@ TEST(LacamStar, ReachesTheBruteForceOptimumWhereTheFirstSolutionIsWorse) {
   EXPECT_GT(plan_cost(grid, q, first), optimum) << "the instance no longer tests improvement";
   EXPECT_EQ(plan_cost(grid, q, best), optimum);
   EXPECT_EQ(s2.at("lacam_cost"), optimum);
+  EXPECT_LE(s2.at("lacam_cost_bound"), optimum);
   // LaCAM*'s first solution takes the cheapest parents known by then.
   EXPECT_LE(s2.at("lacam_first_cost"), plan_cost(grid, q, first));
   EXPECT_GT(s2.at("lacam_first_cost"), optimum);
@@ -163,6 +164,8 @@ TEST(LacamStar, NeverWorseLegalAndDeterministicOnARealMap) {
   EXPECT_EQ(sa.at("lacam_cost"), plan_cost(grid, q, a));
   EXPECT_EQ(sa.at("raw_sum_of_costs"), plan_sum_of_costs(q, a));
   EXPECT_GE(sa.at("first_solution_ms"), 0.0);
+  EXPECT_LE(sa.at("lacam_cost_bound"), sa.at("lacam_cost"));
+  EXPECT_GT(sa.at("lacam_cost_bound"), 0);
   EXPECT_EQ(sa.at("improvements") > 0, sa.at("lacam_cost") < sa.at("lacam_first_cost"));
 }
 
