@@ -60,6 +60,8 @@ Status Pibt8Generator::configure(const Params& params) {
   options_.table_cache_mb = cache_mb;
   options_.anytime = params.get_bool("anytime", options_.anytime);
   options_.anytime_seconds = params.get_double("anytime_seconds", options_.anytime_seconds);
+  if (options_.anytime && options_.search != Search::Lacam)
+    params.fail("anytime", "needs search = \"lacam\" (LaCAM* improves LaCAM's solution)");
   if (!(options_.anytime_seconds >= 0.0))
     params.fail("anytime_seconds", "must be >= 0 (0: until the time limit or max_nodes)");
   options_.clearing = params.get_bool("clearing", options_.clearing);

@@ -182,6 +182,13 @@ TEST(LacamStar, ParametersAreReadAndChecked) {
     EXPECT_EQ(e.code(), taut::Code::ConfigError);
     EXPECT_NE(std::string(e.what()).find("anytime_seconds"), std::string::npos);
   }
+  try {
+    Pibt8Generator().configure(taut::Params::from_toml("anytime = true\nsearch = \"none\""));
+    ADD_FAILURE() << "anytime without LaCAM was accepted";
+  } catch (const taut::Error& e) {
+    EXPECT_EQ(e.code(), taut::Code::ConfigError);
+    EXPECT_NE(std::string(e.what()).find("anytime"), std::string::npos);
+  }
 }
 
 }  // namespace
