@@ -7,11 +7,7 @@
 #     the reader (fuzz_replay), as part of the normal suite;
 #   - with -DTAUT_FUZZ=ON (clang): the libFuzzer program bin/fuzz_<name>, and
 #     CTest `fuzz_short_<name>` runs it for TAUT_FUZZ_SECONDS (label `fuzz`).
-# Inputs that crash a reader whose fix is still on another branch go to
-# pending/<name>/; `fuzz_pending_<name>` replays them and stays disabled until
-# TAUT_FUZZ_PENDING lists <name>.
 set(TAUT_FUZZ_SECONDS 20 CACHE STRING "Seconds per fuzz target in the fuzz_short_* tests")
-set(TAUT_FUZZ_PENDING "" CACHE STRING "Fuzz targets whose pending/ inputs must pass too")
 
 add_executable(fuzz_replay fuzz_replay.cpp)
 target_link_libraries(fuzz_replay PRIVATE taut)
@@ -30,13 +26,6 @@ function(taut_add_fuzz_target name)
     list(APPEND inputs ${dir}/regressions/${name})
   endif()
   add_test(NAME fuzz_replay_${name} COMMAND fuzz_replay ${name} ${inputs} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  if(EXISTS ${dir}/pending/${name})
-    add_test(NAME fuzz_pending_${name} COMMAND fuzz_replay ${name} ${dir}/pending/${name}
-             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    if(NOT name IN_LIST TAUT_FUZZ_PENDING)
-      set_tests_properties(fuzz_pending_${name} PROPERTIES DISABLED ON)
-    endif()
-  endif()
   if(TAUT_FUZZ)
     add_executable(fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_main.cpp ${src})
     target_link_libraries(fuzz_${name} PRIVATE taut ${ARG_LIBRARIES})

@@ -247,10 +247,15 @@ TEST(PipelineRun, ChainedSmoothersAndResolversRunInOrderOnEachOthersOutput) {
   Instance in;
   const taut::PipelineResult r = p.run(in.grid, in.query, taut::Deadline::never());
   ASSERT_TRUE(r.status.ok()) << r.status.describe();
-  EXPECT_DOUBLE_EQ(r.stats.at("chain"), 1234.0);   // each ran once, in order
+  // Each instance ran once and keeps its own stats under its id (one plugin
+  // type backs two instances); the stage timings give the order.
+  for (const auto& [id, tag] : {std::pair{"s1", 1.0}, {"s2", 2.0}, {"r1", 3.0}, {"r2", 4.0}})
+    EXPECT_DOUBLE_EQ(r.stats.at(std::string(id) + ".chain"), tag) << id;
   EXPECT_DOUBLE_EQ(r.stats.at("makespan"), 6.0 + 4.0);  // each saw the one before's waits
   ASSERT_EQ(r.timings.size(), 6u);
+  EXPECT_EQ(r.timings[1].stage, "s1");
   EXPECT_EQ(r.timings[2].stage, "s2");
+  EXPECT_EQ(r.timings[3].stage, "r1");
   EXPECT_EQ(r.timings[4].stage, "r2");
 }
 
