@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "common/io_helpers.hpp"
+#include "common/cli_run.hpp"
 
 namespace fs = std::filesystem;
 
@@ -29,20 +30,9 @@ namespace {
 
 using Row = std::map<std::string, std::string>;
 
-struct CliRun {
-  int code;
-  std::string output;
-};
+using taut::test_support::CliRun;
 
-CliRun taut(const std::string& args) {
-  const std::string cmd = std::string(TAUT_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+CliRun taut(const std::string& args) { return taut::test_support::run_taut(args); }
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
