@@ -71,7 +71,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand(
       "render", "Draw a plan: .svg or .png (the whole plan), or .html (a self-contained animated viewer)");
-  cmd->add_option("plan", o->sources.plan, "plan file (JSON) written by taut plan")->required();
+  cmd->add_option("plan", o->sources.plan, "plan file: taut plan JSON, or taut run output (.json or compact .tpc)")->required();
   cmd->add_option("--map", o->sources.map, "the MovingAI .map the plan is for")->required();
   cmd->add_option("--out", o->out, "output file: .svg, .png or .html")->required();
   cmd->add_option("--raw", o->sources.raw,

@@ -1,7 +1,10 @@
 // Loading a plan for drawing (see render_input.hpp).
 #include "render/render_input.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -10,11 +13,29 @@
 #include "render/mapf_vis_file.hpp"
 #include "taut/core/status.hpp"
 #include "taut/core/validator.hpp"
+#include "taut/io/compact_plan.hpp"
 #include "taut/io/movingai.hpp"
 
 namespace taut::render {
 
 namespace {
+
+// A taut-plan JSON file, or the compact form `taut run` writes for long runs
+// (converted through a temporary JSON file, removed again).
+PlanFile read_any_plan(const std::string& path) {
+  if (!is_compact_plan(path)) return read_plan_file(path);
+  namespace fs = std::filesystem;
+  const fs::path tmp = fs::temp_directory_path() / ("taut_render_" + std::to_string(::getpid()) + ".json");
+  struct Remove {
+    fs::path p;
+    ~Remove() {
+      std::error_code ec;
+      fs::remove(p, ec);
+    }
+  } remove{tmp};
+  compact_plan_to_json(path, tmp.string());
+  return read_plan_file(tmp.string());
+}
 
 using Json = nlohmann::json;
 
@@ -136,7 +157,7 @@ std::vector<std::vector<Cell>> read_raw(const std::string& path, const RenderInp
 
 RenderInput load_render_input(const RenderSources& sources) {
   RenderInput in;
-  in.plan = read_plan_file(sources.plan);
+  in.plan = read_any_plan(sources.plan);
   in.grid = read_movingai_map(sources.map);
   if (in.plan.width != in.grid.width() || in.plan.height != in.grid.height())
     throw Error(Code::InputError, sources.plan + ": plan is for a " + std::to_string(in.plan.width) + "x" +

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include "common/cli_run.hpp"
 
@@ -81,6 +82,18 @@ TEST_F(RunCli, CompactOutputValidatesAndAJointGapIsCaught) {
   const auto size = fs::file_size(tmp("run.tpc"));
   fs::resize_file(tmp("run.tpc"), size / 2);
   EXPECT_EQ(taut("validate " + tmp("run.tpc") + " --map maps/warehouse-20-40-10-2-1.map").code, 30);
+}
+
+TEST_F(RunCli, CompactOutputRendersLikeItsJsonForm) {
+  const std::string map = " --map maps/warehouse-20-40-10-2-1.map";
+  ASSERT_EQ(taut("run" + map + " --agents 20 --tasks random --rate 1 --steps 40 -q --out " + tmp("run.tpc")).code, 0);
+  ASSERT_EQ(taut("run" + map + " --agents 20 --tasks random --rate 1 --steps 40 -q --out " + tmp("run.json")).code, 0);
+  ASSERT_EQ(taut("render " + tmp("run.tpc") + map + " --out " + tmp("a.svg")).code, 0);
+  ASSERT_EQ(taut("render " + tmp("run.json") + map + " --out " + tmp("b.svg")).code, 0);
+  std::ifstream a(tmp("a.svg")), b(tmp("b.svg"));
+  const std::string sa((std::istreambuf_iterator<char>(a)), {}), sb((std::istreambuf_iterator<char>(b)), {});
+  EXPECT_NE(sa.find("class=\"trajectory\""), std::string::npos);
+  EXPECT_EQ(sa, sb);  // same seed, same run: the compact file draws exactly as the JSON one
 }
 
 TEST_F(RunCli, TimedTaskFileIsServed) {
