@@ -13,7 +13,9 @@ function(check cond message)
 endfunction()
 
 file(REMOVE_RECURSE ${PREFIX} ${PREFIX}-moved)
-execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX}
+# --strip: debug builds (the sanitizer job's RelWithDebInfo) keep the build
+# folder in their debug info, which is not a path the program uses.
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX} --strip
                 RESULT_VARIABLE rc OUTPUT_QUIET)
 check("rc EQUAL 0" "cmake --install failed (${rc})")
 file(RENAME ${PREFIX} ${PREFIX}-moved)
