@@ -178,20 +178,7 @@ PipelineResult Pipeline::run(const Grid& grid, const Query& query, const Deadlin
         r.trajectories = to_trajectories(grid, r.raw, query.start_time);
         have_trajectories = true;
       }
-      if (s.kind == PluginKind::Smoother) {
-        auto* sm = static_cast<Smoother*>(s.plugin.get());
-        st = guarded(s.id, s.type,
-                     [&] { return sm->smooth(problem, r.raw, r.trajectories, stage_stats, deadline); });
-      } else {
-        auto* rs = static_cast<ConflictResolver*>(s.plugin.get());
-        st = guarded(s.id, s.type,
-                     [&] { return rs->resolve(problem, r.raw, r.trajectories, stage_stats, deadline); });
-      }
-      if (st.ok()) {
-        if (std::string why = check_endpoints(grid, query, r.trajectories, r.raw.reached_goals);
-            !why.empty())
-          st = Status{Code::PluginError, why, s.id};
-      }
+      st = run_trajectory_stage(s, problem, r.raw, r.trajectories, stage_stats, deadline);
     }
     const std::string prefix = stats_prefix(impl_->stages, s);
     for (const auto& [key, value] : stage_stats) r.stats[prefix + key] = value;

@@ -62,4 +62,22 @@ Status guarded(const std::string& stage, const std::string& type, F&& call) {
   return st;
 }
 
+// Runs a smoother or resolver stage on `trajs` (guarded), then checks that its
+// starts stay and its goals are reached.
+inline Status run_trajectory_stage(Stage& s, const Problem& problem, const DiscretePlan& raw,
+                                   std::vector<Trajectory>& trajs, Stats& stats, const Deadline& deadline) {
+  Status st;
+  if (s.kind == PluginKind::Smoother) {
+    auto* sm = static_cast<Smoother*>(s.plugin.get());
+    st = guarded(s.id, s.type, [&] { return sm->smooth(problem, raw, trajs, stats, deadline); });
+  } else {
+    auto* rs = static_cast<ConflictResolver*>(s.plugin.get());
+    st = guarded(s.id, s.type, [&] { return rs->resolve(problem, raw, trajs, stats, deadline); });
+  }
+  if (st.ok())
+    if (std::string why = check_endpoints(problem.grid, problem.query, trajs, raw.reached_goals); !why.empty())
+      st = Status{Code::PluginError, why, s.id};
+  return st;
+}
+
 }  // namespace taut

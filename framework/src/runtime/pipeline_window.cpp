@@ -61,18 +61,7 @@ PipelineResult Pipeline::run_window(const Grid& grid, const Query& query, int co
         r.trajectories = to_trajectories(grid, r.raw, query.start_time);
         have_trajectories = true;
       }
-      if (s.kind == PluginKind::Smoother) {
-        auto* sm = static_cast<Smoother*>(s.plugin.get());
-        st = guarded(s.id, s.type,
-                     [&] { return sm->smooth(kept_problem, r.raw, r.trajectories, r.stats, deadline); });
-      } else {
-        auto* rs = static_cast<ConflictResolver*>(s.plugin.get());
-        st = guarded(s.id, s.type,
-                     [&] { return rs->resolve(kept_problem, r.raw, r.trajectories, r.stats, deadline); });
-      }
-      if (st.ok())
-        if (std::string why = check_endpoints(grid, kept, r.trajectories, true); !why.empty())
-          st = Status{Code::PluginError, why, s.id};
+      st = run_trajectory_stage(s, kept_problem, r.raw, r.trajectories, r.stats, deadline);
       if (st.ok())
         for (std::size_t i = 0; i < r.trajectories.size(); ++i)
           if (r.trajectories[i].end_time() > query.start_time + commit + 1e-9)
