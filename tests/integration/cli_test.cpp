@@ -141,6 +141,15 @@ TEST_F(Cli, PluginErrorsAreBandedAndNamed) {
                        "mock configure failure", out);
 }
 
+// The example plugin's pipeline is not built here: with the plugin absent it must fail
+// at the plugin lookup (32, naming the type), never as a bad config (31).
+TEST_F(Cli, TheExamplePipelineIsAValidConfig) {
+  const std::string out = tmp("plan.json");
+  expect_clean_failure(taut("plan --map " + kFix + "wall-6x4.map --random 2 --config "
+                            "examples/delay_resolver/pipeline.toml --out " + out),
+                       32, "delay_resolver", out);
+}
+
 TEST_F(Cli, PluginsListsKindsTypesAndRefusedFiles) {
   const CliRun r = taut("plugins --plugin-path " + kMocks);
   ASSERT_EQ(r.code, 0) << r.output;
