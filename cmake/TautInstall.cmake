@@ -1,7 +1,9 @@
 # Install and export rules: `cmake --install build --prefix P` gives
 #   P/bin/taut                          the command line
 #   P/<libdir>/libtaut.so*              the framework
-#   P/<libdir>/libtaut_testing.a        the plugin contract suites (if GoogleTest was found)
+#   P/<libdir>/libtaut_testing.a        the plugin contract suites (if GoogleTest was found):
+#                                       graph source, generator, smoother, resolver, task
+#                                       source, assigner (include/taut/testing/*_contract.hpp)
 #   P/<libdir>/taut/plugins/taut_*.so   the shipped plugins
 #   P/include/taut/...                  public headers, with the generated version.hpp
 #   P/<datadir>/taut/{configs,maps}     pipelines and the maps they name

@@ -1,15 +1,18 @@
 // The contracts can fail: each deliberately broken mock plugin
-// (tests/fixtures/plugins/contract_mocks.cpp) fails the contract it breaks,
+// (tests/fixtures/plugins/contract_mocks.cpp, lifelong_mocks.cpp) fails the
+// contract it breaks,
 // with a message that says what it did wrong, and passes the ones it keeps.
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "taut/core/validator.hpp"
+#include "taut/testing/assigner_contract.hpp"
 #include "taut/testing/generator_contract.hpp"
 #include "taut/testing/graph_source_contract.hpp"
 #include "taut/testing/resolver_contract.hpp"
 #include "taut/testing/smoother_contract.hpp"
+#include "taut/testing/task_source_contract.hpp"
 
 namespace taut::testing {
 namespace {
@@ -130,6 +133,88 @@ TEST(GraphSourceContractCanFail, ADriftingGridIsCaught) {
   const auto make = mock<GraphSource>("mock_drifting_graph");
   EXPECT_TRUE(check_graph_source_builds(make, {}).empty());
   EXPECT_TRUE(mentions(check_graph_source_deterministic(make, {}), "a second build of one instance differs"));
+}
+
+// A mock breaks one rule and keeps the others: every check but `broken` finds nothing.
+using Checks = std::vector<std::pair<std::string, Violations>>;
+::testing::AssertionResult keeps_all_but(const Checks& checks, const std::string& broken) {
+  for (const auto& [rule, v] : checks)
+    if (rule != broken && !v.empty()) return ::testing::AssertionFailure() << rule << ": " << v.front();
+  return ::testing::AssertionSuccess();
+}
+
+const TaskSourceSetup kRooms{"tests/fixtures/run/rooms-14x6.map", 5};
+
+::testing::AssertionResult keeps_the_other_source_rules(const Factory<TaskSource>& make, const std::string& broken) {
+  return keeps_all_but({{"releases", check_task_source_releases(make, kRooms)},
+                        {"errands", check_task_source_tasks_have_errands(make, kRooms)},
+                        {"free cells", check_task_source_errands_are_free_cells(make, kRooms)},
+                        {"appends", check_task_source_appends(make, kRooms)},
+                        {"deterministic", check_task_source_deterministic(make, kRooms)}},
+                       broken);
+}
+
+TEST(TaskSourceContractCanFail, ATaskWithoutErrandsIsCaught) {
+  const auto make = mock<TaskSource>("mock_errandless_source");
+  EXPECT_TRUE(mentions(check_task_source_tasks_have_errands(make, kRooms), "has no errand"));
+  EXPECT_TRUE(keeps_the_other_source_rules(make, "errands"));
+}
+
+TEST(TaskSourceContractCanFail, AnErrandOnAWallIsCaught) {
+  const auto make = mock<TaskSource>("mock_wall_source");
+  EXPECT_TRUE(mentions(check_task_source_errands_are_free_cells(make, kRooms), "a blocked cell, not a free one"));
+  EXPECT_TRUE(keeps_the_other_source_rules(make, "free cells"));
+}
+
+TEST(TaskSourceContractCanFail, OverwritingOutIsCaught) {
+  const auto make = mock<TaskSource>("mock_overwriting_source");
+  EXPECT_TRUE(mentions(check_task_source_appends(make, kRooms), "release() must append"));
+  EXPECT_TRUE(keeps_the_other_source_rules(make, "appends"));
+}
+
+TEST(TaskSourceContractCanFail, IgnoringTheSeedIsCaught) {
+  const auto make = mock<TaskSource>("mock_unseeded_source");
+  EXPECT_TRUE(mentions(check_task_source_deterministic(make, kRooms), "released other errands"));
+  EXPECT_TRUE(keeps_the_other_source_rules(make, "deterministic"));
+}
+
+::testing::AssertionResult keeps_the_other_assigner_rules(const Factory<TaskAssigner>& make,
+                                                          const std::string& broken) {
+  return keeps_all_but({{"well formed", check_assigner_well_formed(make)},
+                        {"idle", check_assigner_leaves_no_agent_idle_beside_a_task(make)},
+                        {"reachable", check_assigner_assigns_only_reachable_tasks(make)},
+                        {"deterministic", check_assigner_deterministic(make)}},
+                       broken);
+}
+
+TEST(AssignerContractCanFail, OneAgentForTwoTasksIsCaught) {
+  const auto make = mock<TaskAssigner>("mock_double_booker");
+  EXPECT_TRUE(mentions(check_assigner_well_formed(make), "two tasks"));
+  EXPECT_TRUE(keeps_the_other_assigner_rules(make, "well formed"));
+}
+
+TEST(AssignerContractCanFail, GivingABusyAgentATaskIsCaught) {
+  const auto make = mock<TaskAssigner>("mock_busy_taker");
+  EXPECT_TRUE(mentions(check_assigner_well_formed(make), "which is busy"));
+  EXPECT_TRUE(keeps_the_other_assigner_rules(make, "well formed"));
+}
+
+TEST(AssignerContractCanFail, LeavingAgentsIdleIsCaught) {
+  const auto make = mock<TaskAssigner>("mock_lazy_assigner");
+  EXPECT_TRUE(mentions(check_assigner_leaves_no_agent_idle_beside_a_task(make), "is left waiting while agent"));
+  EXPECT_TRUE(keeps_the_other_assigner_rules(make, "idle"));
+}
+
+TEST(AssignerContractCanFail, AnUnreachableTaskIsCaught) {
+  const auto make = mock<TaskAssigner>("mock_blind_assigner");
+  EXPECT_TRUE(mentions(check_assigner_assigns_only_reachable_tasks(make), "which cannot reach it"));
+  EXPECT_TRUE(keeps_the_other_assigner_rules(make, "reachable"));
+}
+
+TEST(AssignerContractCanFail, ANondeterministicAssignerIsCaught) {
+  const auto make = mock<TaskAssigner>("mock_fickle_assigner");
+  EXPECT_TRUE(mentions(check_assigner_deterministic(make), "a second instance given the same views assigned otherwise"));
+  EXPECT_TRUE(keeps_the_other_assigner_rules(make, "deterministic"));
 }
 
 }  // namespace

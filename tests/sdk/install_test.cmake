@@ -23,6 +23,8 @@ set(P ${PREFIX}-moved)
 
 foreach(f bin/taut include/taut/version.hpp include/taut/plugin/conflict_resolver.hpp
           include/taut/testing/resolver_contract.hpp include/taut/testing/generator_contract.hpp
+          include/taut/testing/task_source_contract.hpp include/taut/testing/assigner_contract.hpp
+          include/taut/plugin/task_source.hpp include/taut/plugin/task_assigner.hpp
           share/taut/configs/default.toml share/taut/maps/Berlin_1_256.map
           share/taut/maps/geb079.bt)
   check("EXISTS ${P}/${f}" "${f} is not installed")

@@ -40,7 +40,17 @@ class TAUT_API TaskAssigner : public Plugin {
  public:
   static constexpr PluginKind kKind = PluginKind::Assigner;
   // Fills `agent_of` (one entry per view.tasks, -1 for unassigned). An agent
-  // may hold at most one task, and never a busy agent.
+  // may hold at most one task, and never a busy agent (the runner stops with
+  // PluginError otherwise). Any task in the view may change agent (LoRR's
+  // rule); an agent whose task goes elsewhere is idle unless it gets another.
+  //   - The runner calls assign() only when tasks arrive or an agent finishes
+  //     a task, so it must leave no task waiting while an idle agent that can
+  //     reach the task's first errand gets none.
+  //   - It never gives a task to an agent that cannot reach the task's first
+  //     errand (nearest_agent only finds agents that can).
+  //   - The same views give the same assignments (same seed, same run).
+  // The view's functions are valid only during the call.
+  // taut/testing/assigner_contract.hpp checks all of this.
   virtual Status assign(const AssignmentView& view, std::vector<std::int32_t>& agent_of) = 0;
 };
 

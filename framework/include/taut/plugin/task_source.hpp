@@ -24,12 +24,21 @@ struct TaskSourceContext {
 class TAUT_API TaskSource : public Plugin {
  public:
   static constexpr PluginKind kKind = PluginKind::TaskSource;
-  // Called once before the first release(). Errors: InputError (file:line).
+  // Called once before the first release(): an instance serves one run
+  // (`taut run` calls it; a program driving Runner::run calls it before).
+  // Errors: InputError (file:line).
   virtual Status start(const TaskSourceContext& context) = 0;
-  // Appends the tasks released at `step` (steps count from 0) to `out`.
-  // `finished` is how many tasks were finished since the previous call;
-  // `open` how many released tasks are not finished yet. Task ids need not
-  // be set: the runner numbers tasks in release order.
+  // Appends the tasks released at `step` (steps count from 0) to `out`,
+  // leaving what `out` already holds. The runner calls release(0) before the
+  // first window, then release(s) once for every executed step s = 1, 2, ...
+  // in order. `finished` is how many tasks were finished since the previous
+  // call; `open` how many released tasks are not finished yet.
+  // Every task has at least one errand, and every errand is a free cell of
+  // context.grid (the runner stops with InputError otherwise). The tasks are
+  // a function of the context (its seed) and the calls' arguments: the same
+  // seed gives the same run. Task ids and release steps need not be set: the
+  // runner numbers tasks in release order and sets release_step = step.
+  // taut/testing/task_source_contract.hpp checks all of this.
   virtual Status release(std::int64_t step, std::size_t finished, std::size_t open,
                          std::vector<Task>& out) = 0;
 };
