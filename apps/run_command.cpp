@@ -60,8 +60,8 @@ void draw_starts(const Grid& grid, std::vector<CellId>& starts, int total, std::
 int run_lifelong(const RunOptions& o) {
   if (!o.problem.empty() && !o.map.empty())
     fail(Code::UsageError, "run: give either --problem P.json or --map M.map, not both");
-  if (!o.map.empty() && (o.tasks.empty() || !o.agents))
-    fail(Code::UsageError, "run: --map needs --agents N and --tasks random|FILE");
+  // Without --tasks, the config's [tasks] table (a custom source) serves the map.
+  if (!o.map.empty() && !o.agents) fail(Code::UsageError, "run: --map needs --agents N");
   if (o.agents && *o.agents <= 0) fail(Code::UsageError, "run: --agents must be positive");
   if (o.steps && *o.steps <= 0) fail(Code::UsageError, "run: --steps must be positive");
   if (o.rate && !(*o.rate >= 0.0)) fail(Code::InputError, "--rate " + std::to_string(*o.rate) + ": must be >= 0");
@@ -143,7 +143,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Serve a lifelong task stream (receding-horizon windows)");
   cmd->add_option("--problem", o->problem, "LoRR problem JSON (map, agents and task files)");
-  cmd->add_option("--map", o->map, "MovingAI .map file (with --agents and --tasks)");
+  cmd->add_option("--map", o->map, "MovingAI .map file (with --agents; tasks from --tasks or the config's [tasks])");
   cmd->add_option("--agents", o->agents, "number of agents (beyond the agents file: extra starts drawn, seeded)");
   cmd->add_option("--tasks", o->tasks, "\"random\" or a timed task file (see README)");
   cmd->add_option("--steps", o->steps, "steps to run (default: the config's runner.steps)");

@@ -14,3 +14,5 @@ add_test(NAME sdk_install_test
 set_tests_properties(sdk_install_test PROPERTIES TIMEOUT 300 RESOURCE_LOCK install_prefix)
 taut_add_test(sdk_stage_stats_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/stage_stats_test.cpp
               LIBRARIES taut::testing)
+taut_add_test(sdk_custom_lifelong_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/custom_lifelong_test.cpp)
+add_dependencies(sdk_custom_lifelong_test taut_cli)

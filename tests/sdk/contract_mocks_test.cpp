@@ -135,6 +135,11 @@ TEST(GraphSourceContractCanFail, ADriftingGridIsCaught) {
   EXPECT_TRUE(mentions(check_graph_source_deterministic(make, {}), "a second build of one instance differs"));
 }
 
+// The baseline the lifelong mocks break one rule of keeps every rule.
+TAUT_TASK_SOURCE_CONTRACT_TESTS_WITH(MockGoodSource, mock<TaskSource>("mock_good_source"),
+                                     "tests/fixtures/run/rooms-14x6.map", 5)
+TAUT_ASSIGNER_CONTRACT_TESTS_WITH(MockNearestAssigner, mock<TaskAssigner>("mock_nearest_assigner"))
+
 // A mock breaks one rule and keeps the others: every check but `broken` finds nothing.
 using Checks = std::vector<std::pair<std::string, Violations>>;
 ::testing::AssertionResult keeps_all_but(const Checks& checks, const std::string& broken) {
