@@ -25,8 +25,7 @@ int run_check(const std::string& file) {
   if (m.descriptor_read) {
     std::cout << "abi:         " << m.abi_version << " (this taut: " << kPluginAbiVersion << ")\n";
     if (m.abi_version == kPluginAbiVersion) {
-      const bool known = m.kind >= static_cast<int>(PluginKind::Graph) &&
-                         m.kind <= static_cast<int>(PluginKind::Resolver);
+      const bool known = m.kind >= static_cast<int>(PluginKind::Graph) && m.kind <= kLastPluginKind;
       std::cout << "kind:        " << (known ? kind_name(static_cast<PluginKind>(m.kind)) : "?") << "\n"
                 << "type:        " << m.type << "\n"
                 << "summary:     " << m.summary << "\n"

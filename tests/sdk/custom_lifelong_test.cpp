@@ -41,4 +41,24 @@ TEST(CustomLifelongPlugins, ServeAMapThroughTautRun) {
   std::filesystem::remove_all(dir);
 }
 
+// taut plugins --check names the lifelong kinds too.
+TEST(CustomLifelongPlugins, ModuleCheckNamesTheirKinds) {
+  for (const auto& [module, kind] : {std::pair{"taut_mock_good_source.so", "task source"},
+                                     std::pair{"taut_mock_nearest_assigner.so", "task assigner"}}) {
+    const auto r = run_taut(std::string("plugins --check ") + TAUT_MOCK_PLUGIN_DIR + "/" + module);
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find(std::string("kind:        ") + kind + "\n"), std::string::npos) << r.output;
+  }
+}
+
+// The example's lifelong config names its modules, and no plugin folder that
+// a clean clone lacks: without the modules' folder the run stops at the
+// missing plugin (exit 32), after the config was read.
+TEST(CustomLifelongPlugins, TheExampleConfigNamesItsModules) {
+  const auto r = run_taut("run --config examples/lifelong_plugins/lifelong.toml --map tests/fixtures/run/rooms-14x6.map"
+                          " --agents 3 --steps 5 --quiet");
+  EXPECT_EQ(r.code, 32) << r.output;
+  EXPECT_NE(r.output.find("every_source"), std::string::npos) << r.output;
+}
+
 }  // namespace
