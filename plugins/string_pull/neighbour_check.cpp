@@ -10,6 +10,7 @@ namespace {
 // Finer than SIPP's default: a check asks about a thin strip over a short time.
 constexpr int kBucketCells = 4;
 constexpr double kWindow = 2.0;
+constexpr double kBoundary = 1e-7;  // well inside one window, well above rounding
 
 Vec2 lerp(const Waypoint& a, const Waypoint& b, double t) {
   return a.pos() + ((t - a.t) / (b.t - a.t)) * (b.pos() - a.pos());
@@ -69,6 +70,14 @@ NeighbourCheck::NeighbourCheck(const Grid& grid, const std::vector<Trajectory>& 
 bool NeighbourCheck::clear(int agent, const std::vector<Waypoint>& stretch) {
   if (stretch.size() < 2) return true;
   const double r = radii_[agent];
+  // The agent that refused this agent's previous candidate refuses most of
+  // the next ones (the same neighbour, a nearby segment): test it first, over
+  // the whole span. The answer is the same, only sooner.
+  if (blocked_ != agent) blocker_ = -1;
+  if (blocker_ >= 0) {
+    ++pairs_tested_;
+    if (!stretch_clear(stretch, trajectories_[blocker_], r + radii_[blocker_])) return false;
+  }
   const double W = index_.window_length();
   const double ta = stretch.front().t, tb = stretch.back().t;
   // One query per index window: the stretch's part in that window is small
@@ -88,13 +97,20 @@ bool NeighbourCheck::clear(int agent, const std::vector<Waypoint>& stretch) {
     const Vec2 pe = lerp(stretch[j - 1], stretch[j], std::min(end, stretch[j].t));
     lo = lo.cwiseMin(pe);
     hi = hi.cwiseMax(pe);
-    index_.query(lo, hi, r + max_radius_, s, end, hits_);
+    // A window's entries hold its pieces up to its closing boundary, so
+    // [s, end) in windows alone is a superset for [s, end]; the next window
+    // starts at end.
+    index_.query(lo, hi, r + max_radius_, s, end < tb ? end - kBoundary : end, hits_);
     int last = -1;
     for (const IndexHit& h : hits_) {  // sorted by agent
-      if (h.agent == last || h.agent == agent) continue;
+      if (h.agent == last || h.agent == agent || h.agent == blocker_) continue;
       last = h.agent;
       ++pairs_tested_;
-      if (!stretch_clear(stretch, trajectories_[h.agent], r + radii_[h.agent], s, end)) return false;
+      if (!stretch_clear(stretch, trajectories_[h.agent], r + radii_[h.agent], s, end)) {
+        blocked_ = agent;
+        blocker_ = h.agent;
+        return false;
+      }
     }
     s = end;
   }

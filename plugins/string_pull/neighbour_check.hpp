@@ -45,6 +45,8 @@ class NeighbourCheck {
   double max_radius_ = 0.0;
   TrajectoryIndex index_;
   std::vector<IndexHit> hits_;
+  int blocked_ = -1;  // the agent whose candidate blocker_ refused last
+  int blocker_ = -1;
   std::int64_t pairs_tested_ = 0;
 };
 
