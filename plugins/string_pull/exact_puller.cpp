@@ -149,7 +149,13 @@ double ExactPuller::sweep(int agent, const Deadline& deadline) {
   }
   if (options_.corner_cuts && !out_of_budget(deadline)) saved += cut_corners(agent, out);
   if (saved <= 0.0) return 0.0;
-  const double from = w.front().t, to = w.back().t;
+  // Only the changed span is entered again (the ends never change).
+  auto same = [](const Waypoint& p, const Waypoint& q) { return p.t == q.t && p.x == q.x && p.y == q.y; };
+  const std::size_t m = std::min(w.size(), out.size());
+  std::size_t head = 0, tail = 0;
+  while (head + 1 < m && same(w[head + 1], out[head + 1])) ++head;
+  while (tail + 1 < m - head && same(w[w.size() - 2 - tail], out[out.size() - 2 - tail])) ++tail;
+  const double from = w[head].t, to = w[w.size() - 1 - tail].t;
   trajectories_[agent].waypoints = std::move(out);
   check_.committed(agent, from, to);
   if (options_.debug_check && !brute_force_ok(agent)) report_.debug_failed = true;

@@ -16,6 +16,39 @@ Vec2 lerp(const Waypoint& a, const Waypoint& b, double t) {
   return a.pos() + ((t - a.t) / (b.t - a.t)) * (b.pos() - a.pos());
 }
 
+// True iff the relative motion comes closer than R (piece_contact's
+// first_contact, without the distances themselves).
+bool comes_closer(const RelativeMotion& m, double R) {
+  const double R2 = R * R;
+  if (m.w0.squaredNorm() < R2) return true;
+  const double a = m.v.squaredNorm();
+  if (!(a > 0.0)) return false;
+  const double tau = std::clamp(-m.w0.dot(m.v) / a, 0.0, m.duration);
+  return (m.w0 + tau * m.v).squaredNorm() < R2;
+}
+
+// True iff `other` stays farther than R from the box [lo, hi] over [from, to]
+// (its positions then lie in the box of its waypoints inside and its two ends).
+bool apart(const Trajectory& other, const Vec2& lo, const Vec2& hi, double R, double from, double to) {
+  const std::vector<Waypoint>& w = other.waypoints;
+  auto later = [](double v, const Waypoint& p) { return v < p.t; };
+  std::size_t k = std::upper_bound(w.begin(), w.end(), from, later) - w.begin();
+  Vec2 olo = k == 0 ? w.front().pos() : k == w.size() ? w.back().pos() : lerp(w[k - 1], w[k], from);
+  Vec2 ohi = olo;
+  for (; k < w.size() && w[k].t <= to; ++k) {
+    olo = olo.cwiseMin(w[k].pos());
+    ohi = ohi.cwiseMax(w[k].pos());
+  }
+  if (k > 0 && k < w.size()) {
+    const Vec2 e = lerp(w[k - 1], w[k], to);
+    olo = olo.cwiseMin(e);
+    ohi = ohi.cwiseMax(e);
+  }
+  const double gx = std::max({lo.x() - ohi.x(), olo.x() - hi.x(), 0.0});
+  const double gy = std::max({lo.y() - ohi.y(), olo.y() - hi.y(), 0.0});
+  return gx * gx + gy * gy > R * R;
+}
+
 }  // namespace
 
 bool stretch_clear(const std::vector<Waypoint>& stretch, const Trajectory& other, double R, double from,
@@ -50,7 +83,7 @@ bool stretch_clear(const std::vector<Waypoint>& stretch, const Trajectory& other
     const double dt = e - s;
     if (dt > 0.0) {
       const RelativeMotion m{pa - pb, ((qa - pa) - (qb - pb)) / dt, dt};
-      if (piece_contact(m, threshold).first_contact) return false;
+      if (comes_closer(m, threshold)) return false;
     }
     if (e == stretch[i].t && i + 1 < stretch.size()) ++i;
     if (other_cut) ++k;
@@ -105,8 +138,11 @@ bool NeighbourCheck::clear(int agent, const std::vector<Waypoint>& stretch) {
     for (const IndexHit& h : hits_) {  // sorted by agent
       if (h.agent == last || h.agent == agent || h.agent == blocker_) continue;
       last = h.agent;
+      const Trajectory& other = trajectories_[h.agent];
+      const double R = r + radii_[h.agent];
+      if (other.empty() || apart(other, lo, hi, R, s, end)) continue;
       ++pairs_tested_;
-      if (!stretch_clear(stretch, trajectories_[h.agent], r + radii_[h.agent], s, end)) {
+      if (!stretch_clear(stretch, other, R, s, end)) {
         blocked_ = agent;
         blocker_ = h.agent;
         return false;
