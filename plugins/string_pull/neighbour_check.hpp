@@ -3,13 +3,16 @@
 // candidate stretch of one agent's trajectory clear of every other agent's
 // current trajectory over the stretch's time span? Contact is the framework's
 // rule (disks closer than r_i + r_j, continuous time, every common linear
-// piece in closed form with taut::piece_contact); nothing is sampled.
+// piece in closed form, as taut::piece_contact); nothing is sampled.
 //
 // Candidates come from the framework's spatio-temporal TrajectoryIndex, one
 // query per index window, so a test touches only the agents whose segments
 // come near the part of the stretch in that window, and only over it. The index answers with a superset (stale entries of
 // trajectories that changed since stay in it); each candidate is tested
-// against its current trajectory.
+// against its current trajectory. Two shortcuts give the same answers sooner:
+// the neighbour that refused the agent's previous candidate is tested first,
+// and a neighbour whose positions over the window stay in a box farther than
+// R from the stretch's box is skipped.
 #include <cstdint>
 #include <vector>
 
