@@ -1,4 +1,6 @@
 // taut run: a lifelong task stream through the receding-horizon runner.
+#include <malloc.h>
+
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -57,7 +59,18 @@ void draw_starts(const Grid& grid, std::vector<CellId>& starts, int total, std::
   }
 }
 
+// A lifelong run allocates and frees many same-sized distance tables (a few
+// hundred KB each): keep freed memory in the heap for the next table instead
+// of unmapping it and faulting fresh pages in (warehouse_large, 10,000
+// agents, 80 steps, one core: CPU time 16 % lower, wall time less than half
+// on a loaded machine).
+void keep_freed_memory() {
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+}
+
 int run_lifelong(const RunOptions& o) {
+  keep_freed_memory();
   if (!o.problem.empty() && !o.map.empty())
     fail(Code::UsageError, "run: give either --problem P.json or --map M.map, not both");
   if (!o.map.empty() && (o.tasks.empty() || !o.agents))

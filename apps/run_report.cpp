@@ -43,9 +43,10 @@ RunReport::RunReport(std::unique_ptr<CompactPlanWriter> plan, const std::string&
                     .string();
     csv_ = std::fopen(csv_temp_.c_str(), "w");
     if (!csv_) throw Error(Code::InputError, csv_path_ + ": cannot write: " + std::strerror(errno));
-    std::fputs("step,tasks_finished,errands_finished,planning_ms,idle,stalled\n", csv_);
+    std::fputs("step,tasks_finished,errands_finished,planning_ms,idle,stalled,cpu_ms\n", csv_);
   }
   step_ms_.reserve(std::size_t(steps));
+  step_cpu_ms_.reserve(std::size_t(steps));
   step_tasks_.reserve(std::size_t(steps));
 }
 
@@ -62,11 +63,12 @@ void RunReport::on_window(const ExecutedWindow& w) {
 
 void RunReport::on_step(const StepRecord& r) {
   step_ms_.push_back(float(r.planning_ms));
+  step_cpu_ms_.push_back(float(r.cpu_ms));
   step_tasks_.push_back(r.tasks_finished);
   finished_ += r.tasks_finished;
   if (csv_)
-    std::fprintf(csv_, "%lld,%d,%d,%.4f,%d,%d\n", static_cast<long long>(r.step), r.tasks_finished,
-                 r.errands_finished, r.planning_ms, r.idle, r.stalled);
+    std::fprintf(csv_, "%lld,%d,%d,%.4f,%d,%d,%.4f\n", static_cast<long long>(r.step), r.tasks_finished,
+                 r.errands_finished, r.planning_ms, r.idle, r.stalled, r.cpu_ms);
   if (quiet_) return;
   const std::int64_t done = r.step + 1;
   double ms = 0.0;
@@ -102,12 +104,17 @@ Stats RunReport::summary(const RunStats& s, std::size_t agents) const {
   out["tasks_per_step"] = double(s.tasks_finished) / steps;
   out["replans"] = double(s.replans);
   out["stalls"] = double(s.stalls);
+  out["escapes"] = double(s.escapes);
   out["reassignments"] = double(s.reassignments);
   out["parking_moves"] = double(s.parking_moves);
   out["planning_ms_mean"] = s.planning_ms / steps;
   out["planning_ms_p50"] = percentile(step_ms_, 0.5);
   out["planning_ms_p99"] = percentile(step_ms_, 0.99);
   out["planning_ms_max"] = step_ms_.empty() ? 0.0 : *std::max_element(step_ms_.begin(), step_ms_.end());
+  out["cpu_ms_mean"] = s.cpu_ms / steps;
+  out["cpu_ms_p50"] = percentile(step_cpu_ms_, 0.5);
+  out["cpu_ms_p99"] = percentile(step_cpu_ms_, 0.99);
+  out["cpu_ms_max"] = step_cpu_ms_.empty() ? 0.0 : *std::max_element(step_cpu_ms_.begin(), step_cpu_ms_.end());
   out["runner_tables_built"] = double(s.runner_tables_built);
   out["runner_tables_reused"] = double(s.runner_tables_reused);
   for (const char* k : {"distance_tables", "distance_tables_reused"})
@@ -147,7 +154,9 @@ std::string RunReport::text(const Stats& m, const RunStats& s) const {
     os << (first ? "" : ", ") << stage << " " << ms / std::max(1.0, m.at("steps"));
     first = false;
   }
-  os << ")\nreplans " << s.replans << ", stalls " << s.stalls << ", reassignments " << s.reassignments
+  os << ")\nCPU ms per step (runner included): mean " << m.at("cpu_ms_mean") << ", p50 " << m.at("cpu_ms_p50")
+     << ", p99 " << m.at("cpu_ms_p99") << ", max " << m.at("cpu_ms_max");
+  os << "\nreplans " << s.replans << ", stalls " << s.stalls << ", escapes " << s.escapes << ", reassignments " << s.reassignments
      << ", parking moves " << s.parking_moves << ", distance tables built/reused: generator "
      << static_cast<long long>(m.count("generator_distance_tables") ? m.at("generator_distance_tables") : 0.0)
      << "/"

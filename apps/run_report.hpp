@@ -33,7 +33,7 @@ class RunReport : public RunObserver {
   std::FILE* csv_ = nullptr;
   std::int64_t steps_ = 0;
   bool quiet_ = false, tty_ = false;
-  std::vector<float> step_ms_;
+  std::vector<float> step_ms_, step_cpu_ms_;
   std::vector<std::int32_t> step_tasks_;
   std::int64_t finished_ = 0;
   std::int64_t last_line_ = -1;

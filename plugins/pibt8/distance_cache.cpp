@@ -66,7 +66,7 @@ std::size_t DistanceCache::bytes() const {
 }
 
 bool DistanceCache::reserve(const std::vector<CellId>& goals, std::size_t budget_bytes,
-                            std::size_t& needed) {
+                            std::size_t& needed, unsigned eager_threads) {
   std::vector<CellId> distinct(goals);
   std::sort(distinct.begin(), distinct.end());
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
@@ -79,7 +79,11 @@ bool DistanceCache::reserve(const std::vector<CellId>& goals, std::size_t budget
       ++fresh;
     }
   }
-  needed = kept + fresh * moves_.size() * DistanceTable::kOpenBytesPerCell;
+  needed = kept + (eager_threads > 0
+                       ? fresh * moves_.size() * sizeof(std::uint16_t) +
+                             std::min<std::size_t>(fresh, eager_threads) * moves_.size() *
+                                 DistanceTable::kOpenBytesPerCell
+                       : fresh * moves_.size() * DistanceTable::kOpenBytesPerCell);
   if (needed > budget_bytes) return false;
   evict(budget_bytes - (needed - kept));
   return true;
@@ -97,7 +101,7 @@ const DistanceTable& DistanceCache::get(CellId goal, bool& built) {
 }
 
 Status DistanceCache::prefetch(const std::vector<CellId>& goals, const std::vector<CellId>& starts,
-                               unsigned threads, const Deadline& deadline) {
+                               unsigned threads, const Deadline& deadline, bool complete) {
   // One task per distinct goal: its table, searched to each of its starts.
   std::vector<std::pair<CellId, CellId>> pairs;
   for (std::size_t i = 0; i < goals.size(); ++i) pairs.emplace_back(goals[i], starts[i]);
@@ -126,6 +130,7 @@ Status DistanceCache::prefetch(const std::vector<CellId>& goals, const std::vect
             return;
           }
         }
+        if (complete) table[k]->complete();
       }
     } catch (...) {
       errors[w] = std::current_exception();

@@ -32,8 +32,12 @@ class DistanceCache {
   void begin_query() { ++epoch_; }
   // Makes room for the tables of `goals` within `budget_bytes`, dropping
   // tables not in use; false (nothing changed) if even then they cannot
-  // fit, with the bytes they would need in `needed`.
-  bool reserve(const std::vector<CellId>& goals, std::size_t budget_bytes, std::size_t& needed);
+  // fit, with the bytes they would need in `needed`. With `eager_threads` > 0
+  // new tables are completed as they are built (prefetch's `complete`), on
+  // that many threads: each holds 2 bytes per cell, and only one open search
+  // per thread exists at a time.
+  bool reserve(const std::vector<CellId>& goals, std::size_t budget_bytes, std::size_t& needed,
+               unsigned eager_threads = 0);
   // The table of `goal`, created (nothing expanded) if missing: `built`
   // says so. The reference stays valid until the next attach() or evict().
   const DistanceTable& get(CellId goal, bool& built);
@@ -41,8 +45,9 @@ class DistanceCache {
   // `threads` threads (one table per thread at a time, so the tables are
   // the same for any count). Timeout or Cancelled at the deadline (checked
   // every few thousand cells), OutOfMemory if a thread ran out of memory.
+  // With `complete`, each table is then searched in full (eager).
   Status prefetch(const std::vector<CellId>& goals, const std::vector<CellId>& starts,
-                  unsigned threads, const Deadline& deadline);
+                  unsigned threads, const Deadline& deadline, bool complete = false);
   // Drops least recently used tables not fetched in this query until at most
   // `budget_bytes` are held.
   void evict(std::size_t budget_bytes);

@@ -58,6 +58,7 @@ Status Pibt8Generator::configure(const Params& params) {
   options_.search_mb = search_mb;
   options_.seed = params.get_int("seed", options_.seed);
   options_.table_cache_mb = cache_mb;
+  options_.eager_tables = params.get_bool("eager_tables", options_.eager_tables);
   options_.anytime = params.get_bool("anytime", options_.anytime);
   options_.anytime_seconds = params.get_double("anytime_seconds", options_.anytime_seconds);
   if (options_.anytime && options_.search != Search::Lacam)
@@ -87,8 +88,10 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, const Deadline& dead
   // Refuse up front what cannot fit: every table of this query may have to
   // be searched in full.
   const std::size_t budget = std::size_t(options_.table_cache_mb * 1048576.0);
+  const unsigned threads =
+      options_.table_threads > 0 ? unsigned(options_.table_threads) : available_cpus();
   std::size_t needed = 0;
-  if (!cache_.reserve(query.goals, budget, needed))
+  if (!cache_.reserve(query.goals, budget, needed, options_.eager_tables ? threads : 0))
     return Status::error(
         Code::OutOfMemory,
         "the distance tables of this query (" + std::to_string(query.size()) + " agents on " +
@@ -103,9 +106,8 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, const Deadline& dead
     tables[i] = &cache_.get(query.goals[i], fresh);
     built += fresh;
   }
-  const unsigned threads =
-      options_.table_threads > 0 ? unsigned(options_.table_threads) : available_cpus();
-  if (Status st = cache_.prefetch(query.goals, query.starts, threads, deadline); !st.ok())
+  if (Status st = cache_.prefetch(query.goals, query.starts, threads, deadline, options_.eager_tables);
+      !st.ok())
     return st;
   for (std::size_t i = 0; i < query.size(); ++i) {
     if (!tables[i]->reachable(query.starts[i]))

@@ -30,6 +30,9 @@ struct Pibt8Options {
   std::int64_t seed = 0;
   double table_cache_mb = 4096.0;  // every table, this query's included
   int table_threads = 0;          // threads building distance tables (0: one per core)
+  // Complete every new table at once (no open searches kept: 2 bytes per
+  // cell each): lifelong runs with thousands of goals in use.
+  bool eager_tables = false;
   bool clearing = true;
   bool waiting = true;
   bool swap = true;  // PIBT's swap operation (pibt.hpp); false for ablations

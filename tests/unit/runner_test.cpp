@@ -8,10 +8,12 @@
 
 #include <map>
 
+#include "../common/io_helpers.hpp"
 #include "taut/core/moves.hpp"
 #include "taut/core/validator.hpp"
 #include "taut/io/movingai.hpp"
 #include "taut/plugin/task_assigner.hpp"
+#include "taut/runtime/grid_distances.hpp"
 #include "taut/runtime/registry.hpp"
 
 namespace taut {
@@ -259,6 +261,91 @@ TEST(Runner, LorrPoolStaysAtRevealTimesTeam) {
   ASSERT_TRUE(r.status.ok()) << r.status.describe();
   EXPECT_GT(r.stats.tasks_finished, 5);
   for (const StepRecord& s : r.rec.steps) EXPECT_EQ(s.open, 30u) << "step " << s.step;
+}
+
+TEST(Runner, LorrFileStartsOverWhenItRunsOut) {
+  // Three tasks, a pool of two: after the file's end, task i is line i
+  // modulo 3 (the LoRR start kit's rule); with repeat = false the pool shrinks.
+  const Grid g = read_movingai_map("maps/random-32-32-20.map");
+  std::vector<CellId> free;
+  for (CellId c = 0; c < CellId(g.size()); ++c)
+    if (g.free(c)) free.push_back(c);
+  test_support::TempDir dir("taut_lorr_repeat");
+  std::string text = "3\n";
+  for (int k = 0; k < 3; ++k) text += std::to_string(free[std::size_t(k) * 11]) + "\n";
+  const std::string file = dir.write("t.tasks", text);
+  for (bool repeat : {true, false}) {
+    auto source = registry().create<TaskSource>("lorr");
+    source->configure(Params::from_toml("file = \"" + file + "\"\nreveal = 1.0\nrepeat = " +
+                                        (repeat ? "true" : "false") + "\n"));
+    ASSERT_TRUE(source->start({&g, "", 2, 0}).ok());
+    std::vector<Task> out;
+    ASSERT_TRUE(source->release(0, 0, 0, out).ok());
+    ASSERT_TRUE(source->release(1, 2, 0, out).ok());
+    ASSERT_TRUE(source->release(2, 2, 0, out).ok());
+    std::vector<CellId> errands;
+    for (const Task& t : out) errands.push_back(t.errands.at(0));
+    if (repeat)
+      EXPECT_EQ(errands, (std::vector<CellId>{free[0], free[11], free[22], free[0], free[11], free[22]}));
+    else
+      EXPECT_EQ(errands, (std::vector<CellId>{free[0], free[11], free[22]}));
+  }
+}
+
+TEST(Runner, JammedAgentsDetourAndStillServeTheirTasks) {
+  // escape_steps = 1: an agent that did not get closer in the last step
+  // detours; detours are counted, tasks are still served and the run is
+  // legal and collision-free. Off (0): no detour.
+  for (int escape : {1, 0}) {
+    Fleet r = busy_warehouse(4, 80);
+    auto source = random_source(r.grid, 80, 6, 3.0);
+    RunnerOptions o;
+    o.escape_steps = escape;
+    o.escape_for = 4;
+    run(r, *source, o, 60);
+    ASSERT_TRUE(r.status.ok()) << r.status.describe();
+    EXPECT_GT(r.stats.tasks_finished, 10);
+    if (escape > 0) EXPECT_GT(r.stats.escapes, 0);
+    else EXPECT_EQ(r.stats.escapes, 0);
+    check_run(r, 8);
+  }
+}
+
+TEST(GreedyAssigner, BacklogPrefersErrandCellsNoAgentIsHeadingFor) {
+  // Three waiting tasks for two idle agents (a backlog): two start on A, one
+  // on B two cells farther. Agent 0 takes a task on A; agent 1, as near A as
+  // agent 0, takes B's task, not A's second one.
+  const Grid g = parse_movingai_map("type octile\nheight 3\nwidth 9\nmap\n.........\n.........\n.........\n", "g.map");
+  GridDistances d(g, 8, 1 << 20);
+  const CellId a = g.id(4, 1), b = g.id(6, 1);
+  std::vector<Task> tasks = {{0, 0, {a, g.id(0, 0)}}, {1, 0, {a, g.id(0, 2)}}, {2, 0, {b, g.id(8, 0)}}};
+  AssignmentView v;
+  v.grid = &g;
+  v.positions = {g.id(3, 0), g.id(3, 2)};
+  v.task_of = {-1, -1};
+  v.busy = {0, 0};
+  v.goals = {kNoCell, kNoCell};
+  for (const Task& t : tasks) v.tasks.push_back(&t);
+  v.agent_of = {-1, -1, -1};
+  v.nearest_agent = [&](CellId c, const std::function<bool(std::int32_t)>& ok, double max) -> std::int32_t {
+    const CellId at = d.nearest(c, [&](CellId x) {
+      for (std::size_t i = 0; i < v.positions.size(); ++i)
+        if (v.positions[i] == x && ok(std::int32_t(i))) return true;
+      return false;
+    }, float(max));
+    for (std::size_t i = 0; i < v.positions.size(); ++i)
+      if (v.positions[i] == at) return std::int32_t(i);
+    return -1;
+  };
+  v.nearest_cell = [&](CellId from, const std::function<bool(CellId)>& ok, double max) {
+    return d.nearest(from, ok, float(max));
+  };
+  std::vector<std::int32_t> agent_of;
+  ASSERT_TRUE(greedy()->assign(v, agent_of).ok());
+  ASSERT_EQ(agent_of.size(), 3u);
+  EXPECT_EQ(agent_of[2], 1) << "agent 1 should take the task on the cell nobody is heading for";
+  EXPECT_TRUE(agent_of[0] == 0 || agent_of[1] == 0);
+  EXPECT_FALSE(agent_of[0] == 1 || agent_of[1] == 1);
 }
 
 TEST(Runner, IdleAgentOnAnErrandCellMovesAway) {

@@ -1,10 +1,15 @@
 // "greedy": tasks in release order each go to the nearest idle agent by true
 // distance to their first errand; when more tasks wait than agents are idle,
 // each idle agent takes the nearest waiting task instead (a backlog would
-// otherwise send every agent that frees up to the oldest task, anywhere). With `reassign` (LoRR's rule: a task may
+// otherwise send every agent that frees up to the oldest task, anywhere),
+// preferring cells that no other agent is heading for: a backlog piles up on
+// the cells inside a jam, and sending more agents there feeds the jam (on
+// random-64-64-20 with 50 new tasks per step for 1,000 agents, the stalled
+// agents were crowding a few shared goal cells). With `reassign` (LoRR's rule: a task may
 // change agent until its first errand is reached), a task whose agent has
 // not reached its first errand yet moves to an idle agent that is strictly
 // nearer; the agent it leaves becomes idle and may take a later task.
+#include <algorithm>
 #include <unordered_map>
 
 #include "task_sources.hpp"
@@ -13,6 +18,8 @@
 namespace taut {
 
 namespace {
+
+constexpr double kUntargetedRadius = 16.0;  // cells
 
 class GreedyAssigner : public TaskAssigner {
  public:
@@ -40,10 +47,23 @@ class GreedyAssigner : public TaskAssigner {
       std::unordered_map<CellId, std::vector<std::size_t>> at;
       for (std::size_t j = v.tasks.size(); j-- > 0;)
         if (agent_of[j] < 0) at[v.tasks[j]->errands.front()].push_back(j);
+      std::unordered_map<CellId, int> heading;  // agents heading for a cell
+      for (std::size_t i = 0; i < n; ++i)
+        if (i < v.goals.size() && v.goals[i] != kNoCell) ++heading[v.goals[i]];
+      for (std::size_t j = 0; j < v.tasks.size(); ++j)
+        if (agent_of[j] >= 0 && (v.goals.size() != n || v.goals[agent_of[j]] == kNoCell))
+          ++heading[v.tasks[j]->errands.front()];
       for (std::size_t i = 0; i < n && !at.empty(); ++i) {
         if (!free[i]) continue;
-        const CellId c = v.nearest_cell(v.positions[i], [&](CellId c) { return at.count(c) > 0; }, radius_);
+        // Within a few cells only: farther, any nearest task will do (so a
+        // few shared errand cells, as in a warehouse, cost no long searches).
+        CellId c = v.nearest_cell(
+            v.positions[i], [&](CellId c) { return at.count(c) > 0 && !heading.count(c); },
+            std::min(radius_, kUntargetedRadius));
+        if (c == kNoCell)
+          c = v.nearest_cell(v.positions[i], [&](CellId c) { return at.count(c) > 0; }, radius_);
         if (c == kNoCell) continue;
+        ++heading[c];
         auto& list = at[c];
         agent_of[list.back()] = std::int32_t(i);
         list.pop_back();

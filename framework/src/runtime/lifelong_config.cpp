@@ -31,6 +31,11 @@ RunnerOptions read_runner(const Params& p, std::int64_t& steps) {
   o.park_idle = p.get_bool("park_idle", o.park_idle);
   o.stall_steps = int(p.get_int("stall_steps", o.stall_steps));
   if (o.stall_steps < 1) p.fail("stall_steps", "must be >= 1");
+  o.escape_steps = int(p.get_int("escape_steps", o.escape_steps));
+  if (o.escape_steps < 0) p.fail("escape_steps", "must be >= 0 (0: off)");
+  o.escape_for = int(p.get_int("escape_for", o.escape_for));
+  if (o.escape_for < 1) p.fail("escape_for", "must be >= 1");
+  o.escape_detour = p.get_bool("escape_detour", o.escape_detour);
   o.connectivity = int(p.get_int("connectivity", o.connectivity));
   if (o.connectivity != 4 && o.connectivity != 8) p.fail("connectivity", "must be 4 or 8");
   o.table_cache_mb = p.get_double("table_cache_mb", o.table_cache_mb);

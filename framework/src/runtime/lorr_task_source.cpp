@@ -1,6 +1,8 @@
 // "lorr": the League of Robot Runners task stream. The pool holds
 // numTasksReveal x team size revealed tasks; when k tasks finish, the next k
-// of the file are revealed, in file order, until the file runs out.
+// of the file are revealed, in file order. With `repeat` (the LoRR start
+// kit's rule: task i is line i modulo the file's tasks) the file starts over
+// when it runs out; without, the pool shrinks.
 #include <cmath>
 
 #include "task_sources.hpp"
@@ -18,6 +20,7 @@ class LorrTaskSource : public TaskSource {
     if (file_.empty()) p.fail("file", "the LoRR task file is required");
     reveal_ = p.get_double("reveal", 1.5);
     if (!(reveal_ > 0.0)) p.fail("reveal", "must be positive (numTasksReveal)");
+    repeat_ = p.get_bool("repeat", true);
     return Status::success();
   }
   Status start(const TaskSourceContext& c) override {
@@ -29,13 +32,15 @@ class LorrTaskSource : public TaskSource {
   }
   Status release(std::int64_t step, std::size_t finished, std::size_t, std::vector<Task>& out) override {
     const std::size_t k = step == 0 ? pool_ : finished;
-    for (std::size_t i = 0; i < k && next_ < tasks_.size(); ++i) out.push_back(tasks_[next_++]);
+    for (std::size_t i = 0; i < k && (repeat_ || next_ < tasks_.size()); ++i)
+      out.push_back(tasks_[next_++ % tasks_.size()]);
     return Status::success();
   }
 
  private:
   std::string file_;
   double reveal_ = 1.5;
+  bool repeat_ = true;
   std::vector<Task> tasks_;
   std::size_t pool_ = 0, next_ = 0;
 };

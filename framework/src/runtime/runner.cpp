@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <unordered_set>
 
 #include "parking.hpp"
@@ -21,6 +22,12 @@ float octile(const Grid& g, CellId a, CellId b) {
   return float(std::max(dx, dy) + (M_SQRT2 - 1.0) * std::min(dx, dy));
 }
 
+double cpu_now_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
 Status from_exception(const char* who, const std::exception& e) {
   if (const auto* err = dynamic_cast<const Error*>(&e)) return Status::error(err->code(), err->what());
   return Status::error(Code::PluginError, std::string(who) + " threw: " + e.what());
@@ -31,8 +38,8 @@ Status from_exception(const char* who, const std::exception& e) {
 struct Runner::State {
   State(const Grid& grid, std::size_t n, const RunnerOptions& o)
       : board(n), distances(grid, o.connectivity, std::size_t(o.table_cache_mb * 1048576.0)),
-        parking(grid), occupant(grid.size(), -1), goal(n, kNoCell), waited(n, 0),
-        best(n, 0.0f), since_progress(n, 0), stalled(n, 0) {}
+        parking(grid), occupant(grid.size(), -1), goal(n, kNoCell), task_goal(n, kNoCell), waited(n, 0),
+        best(n, 0.0f), since_progress(n, 0), stalled(n, 0), escape_until(n, -1), next_escape(n, 0) {}
 
   TaskBoard board;
   GridDistances distances;
@@ -40,10 +47,13 @@ struct Runner::State {
   std::vector<CellId> pos;
   std::vector<std::int32_t> occupant;  // cell -> agent or -1
   std::vector<CellId> goal;            // this window's goal per agent
+  std::vector<CellId> task_goal;       // its next errand (progress is measured to it)
   std::vector<std::int32_t> waited;    // steps on the current goal
   std::vector<float> best;             // closest (octile) to the goal so far
   std::vector<std::int32_t> since_progress;
   std::vector<std::uint8_t> stalled;
+  std::vector<std::int64_t> escape_until;  // detouring until this step (-1: not)
+  std::vector<std::int32_t> next_escape;   // since_progress that allows the next detour
   bool need_assign = true;
   int pending_errands = 0, pending_tasks = 0;
   std::size_t finished_since_release = 0;
@@ -97,7 +107,11 @@ Status Runner::run(const std::vector<Agent>& agents, const std::vector<CellId>& 
     s.board.unstarted(view.tasks, view.agent_of);
     for (std::size_t j = 0; j < view.tasks.size(); ++j)
       if (view.agent_of[j] >= 0) view.task_of[view.agent_of[j]] = std::int32_t(j);
-    for (std::size_t i = 0; i < n; ++i) view.busy[i] = s.board.busy(std::int32_t(i));
+    view.goals.assign(n, kNoCell);
+    for (std::size_t i = 0; i < n; ++i) {
+      view.busy[i] = s.board.busy(std::int32_t(i));
+      view.goals[i] = s.board.goal(std::int32_t(i));
+    }
     view.nearest_agent = [&](CellId cell, const std::function<bool(std::int32_t)>& eligible,
                              double max_distance) -> std::int32_t {
       const CellId c = s.distances.nearest(
@@ -135,7 +149,21 @@ Status Runner::run(const std::vector<Agent>& agents, const std::vector<CellId>& 
   std::vector<CellId> needed;  // cells counted in s.parking
   std::vector<const Task*> open_tasks;
   std::vector<std::int32_t> open_agents;
-  auto set_goals = [&] {
+  // A detour for a jammed agent: a seeded random free cell a few cells away
+  // that nobody holds or targets.
+  auto detour = [&](std::size_t i, std::int64_t step, const std::unordered_set<CellId>& targeted) {
+    const std::uint64_t salt = (seed ^ (std::uint64_t(step) * 0x9E3779B97F4A7C15ull)) + i * 0xBF58476D1CE4E5B9ull;
+    return s.distances.nearest(
+        s.pos[i],
+        [&](CellId c) {
+          if (c == s.pos[i] || s.occupant[c] >= 0 || targeted.count(c)) return false;
+          std::uint64_t h = (salt + std::uint64_t(c)) * 0x94D049BB133111EBull;
+          return ((h ^ (h >> 31)) & 7) == 0;
+        },
+        8.0f);
+  };
+
+  auto set_goals = [&](std::int64_t step) {
     for (CellId c : needed) s.parking.need(c, -1);
     needed.clear();
     const std::vector<CellId> previous = s.goal;
@@ -151,7 +179,35 @@ Status Runner::run(const std::vector<Agent>& agents, const std::vector<CellId>& 
     for (CellId c : needed) s.parking.need(c, +1);
     std::unordered_set<CellId> targeted;
     for (std::size_t i = 0; i < n; ++i) {
+      if (s.goal[i] == kNoCell) continue;
+      if (s.goal[i] != s.task_goal[i]) {  // a new errand: progress counts afresh
+        s.task_goal[i] = s.goal[i];
+        s.waited[i] = 0;
+        s.best[i] = octile(grid_, s.pos[i], s.goal[i]);
+        s.since_progress[i] = 0;
+        s.stalled[i] = 0;
+        s.escape_until[i] = -1;
+        s.next_escape[i] = options_.escape_steps;
+      }
+      if (s.escape_until[i] > step && s.pos[i] != previous[i]) {
+        s.goal[i] = previous[i];  // still on its detour
+      } else {
+        s.escape_until[i] = -1;
+        if (options_.escape_steps > 0 && s.since_progress[i] >= s.next_escape[i]) {
+          const CellId d = options_.escape_detour ? detour(i, step, targeted) : kNoCell;
+          s.next_escape[i] = s.since_progress[i] + options_.escape_steps + options_.escape_for;
+          if (d != kNoCell || !options_.escape_detour) {
+            if (d != kNoCell) s.goal[i] = d;
+            s.escape_until[i] = step + options_.escape_for;
+            ++stats.escapes;
+          }
+        }
+      }
+      if (s.goal[i] != s.task_goal[i]) targeted.insert(s.goal[i]);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
       if (s.goal[i] != kNoCell) continue;
+      s.task_goal[i] = kNoCell;
       CellId g = s.pos[i];
       if (options_.park_idle) {
         // Keep a parking goal chosen before while it is still a good one.
@@ -169,12 +225,7 @@ Status Runner::run(const std::vector<Agent>& agents, const std::vector<CellId>& 
       s.goal[i] = g;
     }
     for (std::size_t i = 0; i < n; ++i)
-      if (s.goal[i] != previous[i]) {
-        s.waited[i] = 0;
-        s.best[i] = octile(grid_, s.pos[i], s.goal[i]);
-        s.since_progress[i] = 0;
-        s.stalled[i] = 0;
-      }
+      if (s.task_goal[i] == kNoCell && s.goal[i] != previous[i]) s.waited[i] = 0;
   };
 
   Status status = release(0);
@@ -186,10 +237,11 @@ Status Runner::run(const std::vector<Agent>& agents, const std::vector<CellId>& 
                              "stopped after " + std::to_string(step) + " steps");
       break;
     }
+    const double cpu0 = cpu_now_ms();
     if (s.need_assign) {
       if (Status st = assign(step); !st.ok()) return st;
     }
-    set_goals();
+    set_goals(step);
 
     Query q;
     q.agents = agents;
@@ -199,6 +251,8 @@ Status Runner::run(const std::vector<Agent>& agents, const std::vector<CellId>& 
     q.horizon = options_.window;
     q.start_time = double(step);
     q.waited = s.waited;
+    for (std::size_t i = 0; i < n; ++i)
+      if (s.escape_until[i] >= 0) q.waited[i] = 0;  // a detour yields
     const int commit = int(std::min<std::int64_t>(options_.replan_every, steps - step));
     auto cut = [&](const DiscretePlan& raw) {
       if (options_.replan_early == ReplanEarly::Off) return commit;
@@ -220,6 +274,8 @@ Status Runner::run(const std::vector<Agent>& agents, const std::vector<CellId>& 
       return r.status;
     }
     const int done = r.raw.steps();
+    const double cpu_ms = cpu_now_ms() - cpu0;
+    stats.cpu_ms += cpu_ms;
     ++stats.replans;
     stats.planning_ms += r.total_ms;
     for (const StageTiming& t : r.timings) stats.stage_ms[t.stage] += t.ms;
@@ -230,6 +286,7 @@ Status Runner::run(const std::vector<Agent>& agents, const std::vector<CellId>& 
       StepRecord rec;
       rec.step = step + k - 1;
       rec.planning_ms = r.total_ms / done;
+      rec.cpu_ms = cpu_ms / done;
       rec.errands_finished = s.pending_errands;
       rec.tasks_finished = s.pending_tasks;
       s.pending_errands = s.pending_tasks = 0;
@@ -246,7 +303,7 @@ Status Runner::run(const std::vector<Agent>& agents, const std::vector<CellId>& 
         if (had && !s.board.has_task(std::int32_t(i))) s.need_assign = true;
         if (!had) continue;
         ++s.waited[i];
-        const float h = octile(grid_, c, s.goal[i]);
+        const float h = octile(grid_, c, s.task_goal[i]);
         if (h < s.best[i] - 1e-6f) {
           s.best[i] = h;
           s.since_progress[i] = 0;

@@ -22,6 +22,7 @@ struct AssignmentView {
   // started (its first errand reached) are busy and cannot take another.
   std::vector<std::int32_t> task_of;
   std::vector<std::uint8_t> busy;      // 1: serving a started task
+  std::vector<CellId> goals;           // agent i's next errand now, or kNoCell
   std::vector<const Task*> tasks;      // released tasks not started yet
   std::vector<std::int32_t> agent_of;  // task j's agent now, or -1
   // The agent nearest to `cell` by true shortest-path distance (cells) among

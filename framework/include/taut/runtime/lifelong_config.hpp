@@ -8,6 +8,9 @@
 //   replan_early = "goal" # "off", "assign" or "goal" (see runner.hpp)
 //   park_idle = true      # idle agents leave errand cells and aisles
 //   stall_steps = 100     # no progress for this long counts as a stall
+//   escape_steps = 10     # a busy agent this long without progress detours (0, the default: off)
+//   escape_for = 10       # steps of such a detour
+//   escape_detour = true  # false: only yield (lowest priority), keep the goal
 //   connectivity = 8      # of the runner's distances; match the generator
 //   table_cache_mb = 256  # the runner's distance tables
 //   steps = 1000          # default length of a run

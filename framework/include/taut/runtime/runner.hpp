@@ -36,6 +36,16 @@ struct RunnerOptions {
   ReplanEarly replan_early = ReplanEarly::Goal;
   bool park_idle = true;           // idle agents leave errand cells and aisles
   int stall_steps = 100;           // no progress for this long counts as a stall
+  // Jams: a busy agent `escape_steps` steps without getting closer to its
+  // errand leaves for a random free cell a few cells away, for at most
+  // `escape_for` steps and at the lowest priority, then resumes (0: off).
+  // Plain PIBT deadlocks where agents crowd a dead-end pocket: those inside
+  // cannot leave while those outside, of ever higher priority, push in.
+  int escape_steps = 0;
+  int escape_for = 10;
+  // false: the agent only yields (lowest priority) and keeps its goal, so no
+  // new distance table is needed (large maps, where each costs a search).
+  bool escape_detour = true;
   int connectivity = 8;            // of the runner's own distances (assignment, parking)
   double table_cache_mb = 256.0;   // the runner's distance tables
 };
@@ -55,6 +65,10 @@ struct StepRecord {
   int tasks_finished = 0;
   int errands_finished = 0;
   double planning_ms = 0.0;  // the window's planning time spread over its steps
+  // The process's CPU time for the window (the runner's assignment and goals
+  // included), spread over its steps: the figure that holds on a shared
+  // machine, where wall-clock time includes waiting for a core.
+  double cpu_ms = 0.0;
   int idle = 0;              // agents without a task after this step
   int stalled = 0;           // agents without progress for stall_steps
   std::size_t open = 0;      // released tasks not finished, after this step's releases
@@ -73,10 +87,12 @@ struct RunStats {
   std::int64_t tasks_released = 0, tasks_finished = 0, errands_finished = 0;
   std::int64_t replans = 0;
   std::int64_t stalls = 0;  // stall events (an agent entering the stalled state)
+  std::int64_t escapes = 0;  // detours started (escape_steps)
   std::int64_t reassignments = 0;
   std::int64_t parking_moves = 0;
   std::int64_t runner_tables_built = 0, runner_tables_reused = 0;
   double planning_ms = 0.0;
+  double cpu_ms = 0.0;  // process CPU time of the windows, runner included
   Stats stage_ms;      // per stage id, summed over windows
   Stats stage_totals;  // the stages' own numeric stats, summed (distance_tables, ...)
 };
