@@ -184,6 +184,13 @@ TEST_F(RunCli, NegativeRate) {
                        "neg.toml:3:");
 }
 
+TEST_F(RunCli, NegativeEscapeSteps) {
+  const std::string cfg = write("esc.toml", "[runner]\nescape_steps = -1\n[tasks]\ntype = \"random\"\n"
+                                            "[pipeline]\nstages = [\"generator\"]\n[generator]\ntype = \"pibt8\"\n");
+  expect_clean_failure(taut("run --config " + cfg + " --map " + kMap + " --agents 2 --tasks random" + outputs()), 31,
+                       "esc.toml:2:");
+}
+
 TEST_F(RunCli, ReplanEveryLongerThanWindow) {
   const std::string cfg = write("bad.toml", "[runner]\nwindow = 3\nreplan_every = 4\n[tasks]\ntype = \"random\"\n"
                                             "[pipeline]\nstages = [\"generator\"]\n[generator]\ntype = \"pibt8\"\n");
