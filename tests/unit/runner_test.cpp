@@ -311,10 +311,10 @@ TEST(Runner, JammedAgentsDetourAndStillServeTheirTasks) {
   }
 }
 
-TEST(GreedyAssigner, BacklogPrefersErrandCellsNoAgentIsHeadingFor) {
-  // Three waiting tasks for two idle agents (a backlog): two start on A, one
-  // on B two cells farther. Agent 0 takes a task on A; agent 1, as near A as
-  // agent 0, takes B's task, not A's second one.
+// Three waiting tasks for two idle agents (a backlog) on an open 9 x 3 grid:
+// two start on A = (4, 1), one on B = (6, 1), two cells farther from both
+// agents. Returns the assignment of the greedy assigner configured by `toml`.
+std::vector<std::int32_t> assign_backlog(const std::string& toml) {
   const Grid g = parse_movingai_map("type octile\nheight 3\nwidth 9\nmap\n.........\n.........\n.........\n", "g.map");
   GridDistances d(g, 8, 1 << 20);
   const CellId a = g.id(4, 1), b = g.id(6, 1);
@@ -340,12 +340,30 @@ TEST(GreedyAssigner, BacklogPrefersErrandCellsNoAgentIsHeadingFor) {
   v.nearest_cell = [&](CellId from, const std::function<bool(CellId)>& ok, double max) {
     return d.nearest(from, ok, float(max));
   };
+  auto assigner = registry().create<TaskAssigner>("greedy");
+  assigner->configure(Params::from_toml(toml));
   std::vector<std::int32_t> agent_of;
-  ASSERT_TRUE(greedy()->assign(v, agent_of).ok());
+  EXPECT_TRUE(assigner->assign(v, agent_of).ok());
+  EXPECT_EQ(agent_of.size(), 3u);
+  return agent_of;
+}
+
+TEST(GreedyAssigner, BacklogPrefersErrandCellsNoAgentIsHeadingFor) {
+  // Agent 0 takes a task on A; agent 1, as near A as agent 0, takes B's
+  // task, not A's second one.
+  const std::vector<std::int32_t> agent_of = assign_backlog("");
   ASSERT_EQ(agent_of.size(), 3u);
   EXPECT_EQ(agent_of[2], 1) << "agent 1 should take the task on the cell nobody is heading for";
   EXPECT_TRUE(agent_of[0] == 0 || agent_of[1] == 0);
   EXPECT_FALSE(agent_of[0] == 1 || agent_of[1] == 1);
+}
+
+TEST(GreedyAssigner, WithoutBacklogNearestTheOldestTasksGoFirst) {
+  const std::vector<std::int32_t> agent_of = assign_backlog("backlog_nearest = false\n");
+  ASSERT_EQ(agent_of.size(), 3u);
+  EXPECT_GE(agent_of[0], 0);
+  EXPECT_GE(agent_of[1], 0);
+  EXPECT_EQ(agent_of[2], -1) << "the newest task should wait";
 }
 
 TEST(Runner, IdleAgentOnAnErrandCellMovesAway) {

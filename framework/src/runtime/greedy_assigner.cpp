@@ -5,7 +5,8 @@
 // preferring cells that no other agent is heading for: a backlog piles up on
 // the cells inside a jam, and sending more agents there feeds the jam (on
 // random-64-64-20 with 50 new tasks per step for 1,000 agents, the stalled
-// agents were crowding a few shared goal cells). With `reassign` (LoRR's rule: a task may
+// agents were crowding a few shared goal cells); `backlog_nearest = false`
+// keeps release order then too (oldest first). With `reassign` (LoRR's rule: a task may
 // change agent until its first errand is reached), a task whose agent has
 // not reached its first errand yet moves to an idle agent that is strictly
 // nearer; the agent it leaves becomes idle and may take a later task.
@@ -25,6 +26,7 @@ class GreedyAssigner : public TaskAssigner {
  public:
   Status configure(const Params& p) override {
     reassign_ = p.get_bool("reassign", true);
+    backlog_nearest_ = p.get_bool("backlog_nearest", true);
     radius_ = p.get_double("max_distance", 1e9);
     if (!(radius_ > 0.0)) p.fail("max_distance", "must be > 0 (cells)");
     return Status::success();
@@ -41,7 +43,7 @@ class GreedyAssigner : public TaskAssigner {
     auto is_free = [&](std::int32_t a) { return free[a] != 0; };
     std::size_t waiting = 0;
     for (std::int32_t a : agent_of) waiting += a < 0;
-    if (waiting > free_count) {
+    if (backlog_nearest_ && waiting > free_count) {
       // A backlog: each idle agent takes the nearest waiting task instead
       // (first errand by true distance; the oldest among tasks on one cell).
       std::unordered_map<CellId, std::vector<std::size_t>> at;
@@ -99,6 +101,7 @@ class GreedyAssigner : public TaskAssigner {
 
  private:
   bool reassign_ = true;
+  bool backlog_nearest_ = true;  // with a backlog, idle agents pick the nearest task
   double radius_ = 1e9;
 };
 
