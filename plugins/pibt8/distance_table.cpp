@@ -1,10 +1,15 @@
 #include "distance_table.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <type_traits>
 
 namespace taut::pibt8 {
 
 namespace {
+
+// Tiles per chunk: 32 narrow tiles are 6.4 KB.
+constexpr std::size_t kTilesPerChunk = 32;
 
 // Moves 1..8 as bits 0..7.
 inline std::uint32_t move_bit(int m) { return 1u << (m - 1); }
@@ -38,6 +43,14 @@ struct CanonicalTable {
       }
     }
   }
+  // The successors of a cell entered by the moves `entered` (0xFF: every
+  // move, the goal).
+  std::uint32_t of(std::uint32_t entered, std::uint32_t around) const {
+    if (entered == 0xFF) return 0xFF;
+    std::uint32_t s = 0;
+    for (; entered != 0; entered &= entered - 1) s |= successors[__builtin_ctz(entered)][around];
+    return s;
+  }
 };
 
 const CanonicalTable kCanonical;
@@ -45,114 +58,229 @@ const CanonicalTable kCanonical;
 }  // namespace
 
 DistanceTable::DistanceTable(const GridMoves& moves, CellId goal)
-    : moves_(&moves), goal_(goal), narrow_(moves.size(), kNarrowUnreachable),
-      entered_(moves.size(), 0) {
-  narrow_[goal] = 0;
-  entered_[goal] = 0xFF;  // every move
-  orthogonal_.push_back(std::uint64_t(goal));
+    : moves_(&moves), goal_(goal), narrow_(moves.tiles(), nullptr) {
+  head_.fill(kNoEntry);
 }
+DistanceTable::DistanceTable(DistanceTable&&) noexcept = default;
+DistanceTable& DistanceTable::operator=(DistanceTable&&) noexcept = default;
+DistanceTable::~DistanceTable() = default;
 
 std::size_t DistanceTable::bytes() const {
-  return narrow_.capacity() * sizeof(std::uint16_t) + wide_.capacity() * sizeof(std::uint32_t) +
-         entered_.capacity() +
-         (orthogonal_.capacity() + diagonal_.capacity()) * sizeof(std::uint64_t);
+  return narrow_chunks_.size() * kTilesPerChunk * sizeof(NarrowTile) +
+         wide_chunks_.size() * kTilesPerChunk * sizeof(WideTile) +
+         (narrow_.capacity() + wide_tiles_.capacity()) * sizeof(void*) +
+         entries_.capacity() * sizeof(Entry) + late_.capacity() * sizeof(late_[0]);
 }
 
-void DistanceTable::store(CellId v, std::uint32_t d) const {
-  if (wide_.empty()) {
-    if (d < kNarrowUnreachable) {
-      narrow_[v] = std::uint16_t(d);
-      return;
-    }
-    // The map's distances outgrow 16 bits: widen once.
-    wide_.resize(narrow_.size());
-    for (std::size_t k = 0; k < narrow_.size(); ++k)
-      wide_[k] = narrow_[k] == kNarrowUnreachable ? kUnreachable : narrow_[k];
-    std::vector<std::uint16_t>().swap(narrow_);
+template <class T>
+T* DistanceTable::tile(std::vector<T*>& tiles, std::vector<std::unique_ptr<T[]>>& chunks,
+                       std::uint32_t index) const {
+  if (chunk_used_ == kTilesPerChunk || chunks.empty()) {
+    // Uninitialised: only the tiles handed out are ever touched.
+    chunks.emplace_back(new T[kTilesPerChunk]);
+    chunk_used_ = 0;
   }
-  wide_[v] = d;
+  T* t = &chunks.back()[chunk_used_++];
+  t->expanded = 0;
+  std::fill(std::begin(t->entered), std::end(t->entered), std::uint8_t(0));
+  std::fill(std::begin(t->value), std::end(t->value), typename T::value_type(~0u));
+  tiles[index] = t;
+  return t;
+}
+
+void DistanceTable::widen() const {
+  // Distances may outgrow 16 bits: widen every tile once.
+  std::vector<NarrowTile*> narrow;
+  narrow.swap(narrow_);
+  std::vector<std::unique_ptr<NarrowTile[]>> chunks;
+  chunks.swap(narrow_chunks_);
+  wide_ = true;
+  chunk_used_ = kTilesPerChunk;
+  wide_tiles_.assign(narrow.size(), nullptr);
+  for (std::size_t k = 0; k < narrow.size(); ++k) {
+    if (!narrow[k]) continue;
+    WideTile* w = tile(wide_tiles_, wide_chunks_, std::uint32_t(k));
+    w->expanded = narrow[k]->expanded;
+    for (int i = 0; i < 64; ++i) {
+      w->entered[i] = narrow[k]->entered[i];
+      const std::uint16_t v = narrow[k]->value[i];
+      w->value[i] = v == kNarrowUnreachable ? kUnreachable : v;
+    }
+  }
+}
+
+std::uint32_t DistanceTable::heuristic(int x, int y) const {
+  if (target_x_ < 0) return 0;  // no target: Dijkstra
+  const auto dx = std::uint32_t(std::abs(x - target_x_));
+  const auto dy = std::uint32_t(std::abs(y - target_y_));
+  if (moves_->connectivity() == 4) return kOrthogonalCost * (dx + dy);
+  const std::uint32_t lo = std::min(dx, dy), hi = std::max(dx, dy);
+  return kDiagonalCost * lo + kOrthogonalCost * (hi - lo);
+}
+
+void DistanceTable::push(CellId c, std::uint64_t key) const {
+  std::uint32_t e = free_entry_;
+  if (e != kNoEntry) {
+    free_entry_ = entries_[e].next;
+  } else {
+    e = std::uint32_t(entries_.size());
+    entries_.push_back({});
+  }
+  std::uint32_t& head = head_[key % kBuckets];
+  entries_[e] = {c, head};
+  head = e;
+  ++queued_;
+}
+
+void DistanceTable::start(CellId target) const {
+  started_ = true;
+  if (target != kNoCell) {
+    target_x_ = moves_->x_of(target);
+    target_y_ = moves_->y_of(target);
+  }
+  const std::uint32_t s = moves_->slot(goal_);
+  NarrowTile* t = tile(narrow_, narrow_chunks_, s >> 6);
+  t->value[s & 63] = 0;
+  t->entered[s & 63] = 0xFF;  // every move
+  min_key_ = heuristic(moves_->x_of(goal_), moves_->y_of(goal_));
+  push(goal_, min_key_);
 }
 
 void DistanceTable::finish() const {
-  settled_ = kUnreachable;
-  std::vector<std::uint8_t>().swap(entered_);
-  std::vector<std::uint64_t>().swap(orthogonal_);
-  std::vector<std::uint64_t>().swap(diagonal_);
-  head_orthogonal_ = head_diagonal_ = 0;
+  complete_ = true;
+  std::vector<Entry>().swap(entries_);
+  std::vector<std::pair<CellId, std::uint32_t>>().swap(late_);
+  free_entry_ = kNoEntry;
+  head_.fill(kNoEntry);
+  queued_ = 0;
 }
 
-void DistanceTable::pop() const {
-  const bool from_orthogonal =
-      head_diagonal_ == diagonal_.size() ||
-      (head_orthogonal_ < orthogonal_.size() &&
-       orthogonal_[head_orthogonal_] <= diagonal_[head_diagonal_]);
-  const std::uint64_t e =
-      from_orthogonal ? orthogonal_[head_orthogonal_++] : diagonal_[head_diagonal_++];
-  const auto key = std::uint32_t(e >> 32);
-  const auto c = CellId(std::uint32_t(e));
-  if (raw(c) != key) return;  // a stale entry
+// Relaxes the moves `next` (bits 0..7) out of u, final at value g.
+template <class T>
+void DistanceTable::relax(std::vector<T*>& tiles, CellId u, std::uint32_t g,
+                          std::uint32_t next) const {
   const GridMoves& moves = *moves_;
-  std::uint32_t next = 0xFF;
-  // 4-connected paths must turn where no diagonal does it for them: no
-  // pruning there (a breadth-first search).
-  if (moves.connectivity() == 8 && entered_[c] != 0xFF) {
-    const std::uint32_t around = moves.blocked_around(c) >> 1;
-    next = 0;
-    for (std::uint32_t in = entered_[c]; in != 0; in &= in - 1)
-      next |= kCanonical.successors[__builtin_ctz(in)][around];
-  }
-  next &= std::uint32_t(moves.mask(c)) >> 1;
+  const bool canonical = moves.connectivity() == 8;
+  const int x = u % moves.width(), y = u / moves.width();
   for (; next != 0; next &= next - 1) {
     const int m = __builtin_ctz(next) + 1;
-    const CellId v = moves.target(c, m);
-    const bool diagonal = m >= 5;
-    const std::uint32_t nd = key + (diagonal ? kDiagonalCost : kOrthogonalCost);
-    const std::uint32_t old = raw(v);
+    const CellId v = moves.target(u, m);
+    const std::uint32_t sv = moves.slot(v);
+    T* t = tiles[sv >> 6];
+    if (!t) {
+      if constexpr (std::is_same_v<T, NarrowTile>)
+        t = tile(tiles, narrow_chunks_, sv >> 6);
+      else
+        t = tile(tiles, wide_chunks_, sv >> 6);
+    }
+    const unsigned k = sv & 63;
+    const std::uint32_t nd = g + (is_diagonal(m) ? kDiagonalCost : kOrthogonalCost);
+    const std::uint32_t old = t->value[k];
+    const auto bit = std::uint8_t(move_bit(m));
+    if (t->expanded >> k & 1) {
+      // Final already, now reached at its value by another move: an equal
+      // key let it be expanded before this cell. It owes the canonical
+      // successors of that move too (none was expanded wrongly meanwhile:
+      // their keys are no smaller than the current one).
+      if (canonical && nd == old && !(t->entered[k] & bit)) {
+        const std::uint32_t around = moves.blocked_around(v) >> 1;
+        const std::uint32_t had = kCanonical.of(t->entered[k], around);
+        t->entered[k] |= bit;
+        const std::uint32_t owed =
+            kCanonical.successors[m - 1][around] & ~had & (std::uint32_t(moves.mask(v)) >> 1);
+        if (owed != 0) late_.emplace_back(v, owed);
+      }
+      continue;
+    }
     if (nd < old) {
-      store(v, nd);
-      entered_[v] = std::uint8_t(move_bit(m));
-      (diagonal ? diagonal_ : orthogonal_).push_back((std::uint64_t(nd) << 32) | std::uint32_t(v));
+      t->value[k] = typename T::value_type(nd);
+      t->entered[k] = bit;
+      push(v, std::uint64_t(nd) + heuristic(x + kMoves[m].dx, y + kMoves[m].dy));
     } else if (nd == old) {
-      entered_[v] |= std::uint8_t(move_bit(m));
+      t->entered[k] |= bit;
+    }
+  }
+}
+
+template <class T>
+DistanceTable::Run DistanceTable::search(std::vector<T*>& tiles, CellId c,
+                                         const Deadline* deadline) const {
+  const GridMoves& moves = *moves_;
+  const bool canonical = moves.connectivity() == 8;
+  const std::uint32_t want = c == kNoCell ? 0 : moves.slot(c);
+  for (std::uint32_t budget = 0;; ++budget) {
+    if (c != kNoCell) {
+      const T* t = tiles[want >> 6];
+      if (t && (t->expanded >> (want & 63) & 1)) return Run::Done;
+    }
+    if (queued_ == 0) {
+      finish();
+      return Run::Done;
+    }
+    if (deadline && (budget & 4095) == 4095 && deadline->expired()) return Run::Expired;
+    // Keys only grow (the heuristic is consistent) and lie within 2 * 41 of
+    // the smallest: the next non-empty bucket holds the smallest.
+    while (head_[min_key_ % kBuckets] == kNoEntry) ++min_key_;
+    // Every value stored while expanding this key is at most key + 41.
+    if constexpr (std::is_same_v<T, NarrowTile>)
+      if (min_key_ + kDiagonalCost >= kNarrowUnreachable) return Run::Widen;
+    std::uint32_t& head = head_[min_key_ % kBuckets];
+    const std::uint32_t e = head;
+    const CellId u = entries_[e].cell;
+    head = entries_[e].next;
+    entries_[e].next = free_entry_;
+    free_entry_ = e;
+    --queued_;
+    const std::uint32_t su = moves.slot(u);
+    T* t = tiles[su >> 6];
+    const unsigned k = su & 63;
+    if (t->expanded >> k & 1) continue;  // a stale entry
+    t->expanded |= std::uint64_t(1) << k;
+    ++expanded_;
+    std::uint32_t next = std::uint32_t(moves.mask(u)) >> 1;
+    // 4-connected paths must turn where no diagonal does it for them: no
+    // pruning there.
+    if (canonical) next &= kCanonical.of(t->entered[k], moves.blocked_around(u) >> 1);
+    relax(tiles, u, t->value[k], next);
+    while (!late_.empty()) {
+      const auto [v, owed] = late_.back();
+      late_.pop_back();
+      const std::uint32_t sv = moves.slot(v);
+      relax(tiles, v, tiles[sv >> 6]->value[sv & 63], owed);
     }
   }
 }
 
 bool DistanceTable::expand(CellId c, const Deadline* deadline) const {
-  for (std::uint32_t budget = 0;; ++budget) {
-    // Drop what was popped once it is most of a queue (keeps the memory of
-    // an open search to its frontier).
-    for (auto* q : {&orthogonal_, &diagonal_}) {
-      std::size_t& head = q == &orthogonal_ ? head_orthogonal_ : head_diagonal_;
-      if (head > 4096 && head * 2 > q->size()) {
-        q->erase(q->begin(), q->begin() + std::ptrdiff_t(head));
-        head = 0;
-      }
+  if (!started_) start(c);
+  for (;;) {
+    const Run r = wide_ ? search(wide_tiles_, c, deadline) : search(narrow_, c, deadline);
+    if (r == Run::Widen) {
+      widen();
+      continue;
     }
-    const bool empty_o = head_orthogonal_ == orthogonal_.size();
-    const bool empty_d = head_diagonal_ == diagonal_.size();
-    if (empty_o && empty_d) {
-      finish();
-      return true;
-    }
-    const std::uint64_t front =
-        empty_d ? orthogonal_[head_orthogonal_]
-                : empty_o ? diagonal_[head_diagonal_]
-                          : std::min(orthogonal_[head_orthogonal_], diagonal_[head_diagonal_]);
-    settled_ = std::uint32_t(front >> 32);
-    if (c != kNoCell && raw(c) <= settled_) return true;
-    if (deadline && (budget & 4095) == 4095 && deadline->expired()) return false;
-    pop();
+    return r == Run::Done;
   }
 }
 
 std::uint32_t DistanceTable::settle(CellId c) const {
-  if (!is_complete()) expand(c, nullptr);
-  return c == kNoCell ? kUnreachable : raw(c);
+  if (!complete_) expand(c, nullptr);
+  if (c == kNoCell) return kUnreachable;
+  const std::uint32_t s = moves_->slot(c);
+  if (wide_) {
+    const WideTile* t = wide_tiles_[s >> 6];
+    return t && (t->expanded >> (s & 63) & 1) ? t->value[s & 63] : kUnreachable;
+  }
+  const NarrowTile* t = narrow_[s >> 6];
+  return t && (t->expanded >> (s & 63) & 1) ? t->value[s & 63] : kUnreachable;
+}
+
+void DistanceTable::complete() const {
+  if (!complete_) expand(kNoCell, nullptr);
 }
 
 bool DistanceTable::settle_before(CellId c, const Deadline& deadline) const {
-  if (is_complete() || raw(c) <= settled_) return true;
+  if (complete_) return true;
   return expand(c, &deadline);
 }
 

@@ -4,24 +4,34 @@
 // moves (diagonal sqrt(2), no corner cutting; or 4-connected).
 //
 // Costs are integers, orthogonal 29 and diagonal 41 (41/29 = 1.41379 is
-// within 0.03 % of sqrt(2)), so a distance in cells is value / 29. With two
-// edge costs Dijkstra needs no heap: keys pushed through orthogonal edges
-// come out in non-decreasing order, and so do those pushed through diagonal
-// edges, so two FIFO queues, popped by the smaller front, are a correct
-// priority queue (the multi-queue form of Dial's algorithm). On the
-// 8-connected grid the search expands only canonical successors (diagonals
-// before orthogonal moves, Sturtevant and Rabin, IJCAI 2016): about two per
-// cell instead of eight.
+// within 0.03 % of sqrt(2)), so a distance in cells is value / 29.
 //
-// Lazy (as in LaCAM2, Okumura 2023): the search from the goal runs only as
-// far as asked. A cell's tentative value is final once it is no larger than
-// the smallest key still queued, so at(c) expands until that holds for c:
-// a short trip pays for a short search, and the values read are the exact
-// distances whatever was expanded before. Values are uint16 (2 bytes per
-// cell) until one does not fit, then uint32. While the search is open each
-// cell also holds one byte (the moves it was entered by) and the queues hold
-// the frontier; both are freed when the search is complete.
+// Lazy and goal-directed: a resumable reverse search (Silver, "Cooperative
+// Pathfinding", AIIDE 2005, as lacam2 keeps its tables lazy). The search
+// runs A* from the goal toward the first cell asked for (the agent's start),
+// with the octile (or Manhattan) distance to that cell as its heuristic,
+// which is consistent, so a cell's value is exact once it is expanded. A
+// lookup of a cell not expanded yet resumes the same search until that cell
+// is: a trip pays for a corridor around its shortest paths, not for the disk
+// of cells as far from the goal as its start, and the values read are the
+// exact distances whatever was expanded before (so the tables, and the plans,
+// are the same for any order of lookups and any thread count). With a
+// consistent heuristic and edge costs of at most 41, every queued key lies
+// within 2 * 41 of the smallest, so the queue is a ring of buckets, each a
+// last-in-first-out list (deeper nodes first among equal keys). On the
+// 8-connected grid it expands only canonical successors (diagonals before
+// orthogonal moves, Sturtevant and Rabin, IJCAI 2016): about two per cell
+// instead of eight.
+//
+// Storage is sparse: the map is cut into 8 x 8 tiles, and a tile's values
+// (uint16, or uint32 once a distance may not fit), entering moves and
+// expanded bits are
+// allocated, from chunks owned by the table, when the search first reaches
+// it, so a table costs memory, and first-touch page faults, only where its
+// search went.
+#include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "grid_moves.hpp"
@@ -37,20 +47,30 @@ class DistanceTable {
   static constexpr std::uint32_t kUnreachable = 0xFFFFFFFFu;
   static constexpr std::uint16_t kNarrowUnreachable = 0xFFFFu;
   // Bytes per cell of an open search, the up-front memory estimate: the
-  // value (2), the entering moves (1) and the queues (measured under 2 on
-  // the MovingAI maps).
+  // values, entering moves and expanded bits (3.1), the tile pointers (0.1)
+  // and the queue (measured under 2 on the MovingAI maps).
   static constexpr std::size_t kOpenBytesPerCell = 5;
 
   // A search from `goal`; nothing is expanded yet. `moves` must outlive it.
   DistanceTable(const GridMoves& moves, CellId goal);
+  DistanceTable(DistanceTable&&) noexcept;
+  DistanceTable& operator=(DistanceTable&&) noexcept;
+  ~DistanceTable();
 
   CellId goal() const { return goal_; }
   // The exact integer distance of cell c to the goal, or kUnreachable.
   // Expands the search as far as needed: not safe to call on one table from
   // two threads at once.
   std::uint32_t at(CellId c) const {
-    const std::uint32_t v = raw(c);
-    return v <= settled_ ? v : settle(c);
+    const std::uint32_t s = moves_->slot(c);
+    if (!wide_) {
+      const NarrowTile* t = narrow_[s >> 6];
+      if (t && (t->expanded >> (s & 63) & 1)) return t->value[s & 63];
+    } else {
+      const WideTile* t = wide_tiles_[s >> 6];
+      if (t && (t->expanded >> (s & 63) & 1)) return t->value[s & 63];
+    }
+    return settle(c);
   }
   bool reachable(CellId c) const { return at(c) != kUnreachable; }
   // The distance in cell units (orthogonal step = 1).
@@ -60,32 +80,67 @@ class DistanceTable {
   // thousand cells); true iff c is final.
   bool settle_before(CellId c, const Deadline& deadline) const;
   // Expands everything (an eager table).
-  void complete() const { settle(kNoCell); }
-  bool is_complete() const { return settled_ == kUnreachable; }
-  bool wide() const { return !wide_.empty(); }
+  void complete() const;
+  bool is_complete() const { return complete_; }
+  bool wide() const { return wide_; }
   std::size_t bytes() const;
+  // Cells expanded so far (each once).
+  std::size_t expanded() const { return expanded_; }
 
  private:
-  std::uint32_t raw(CellId c) const {
-    if (!wide_.empty()) return wide_[c];
-    const std::uint16_t v = narrow_[c];
-    return v == kNarrowUnreachable ? kUnreachable : v;
-  }
-  std::uint32_t settle(CellId c) const;  // kNoCell: everything
+  template <class Value>
+  struct Tile {
+    using value_type = Value;
+    std::uint64_t expanded;     // bit k: cell k is final
+    std::uint8_t entered[64];   // the moves cell k was reached by at its value
+    Value value[64];
+  };
+  using NarrowTile = Tile<std::uint16_t>;
+  using WideTile = Tile<std::uint32_t>;
+  enum class Run { Done, Expired, Widen };
+  static constexpr std::uint32_t kNoEntry = 0xFFFFFFFFu;
+  static constexpr std::size_t kBuckets = 128;  // > 2 * kDiagonalCost
+  struct Entry {
+    CellId cell;
+    std::uint32_t next;
+  };
+
+  std::uint32_t settle(CellId c) const;
+  // Expands until c (kNoCell: nothing) is final or the queue is empty; false
+  // if the deadline passed first.
   bool expand(CellId c, const Deadline* deadline) const;
-  void pop() const;  // expands the smallest queued entry
-  void store(CellId v, std::uint32_t d) const;
+  template <class T>
+  Run search(std::vector<T*>& tiles, CellId c, const Deadline* deadline) const;
+  template <class T>
+  void relax(std::vector<T*>& tiles, CellId u, std::uint32_t g, std::uint32_t moves) const;
+  template <class T>
+  T* tile(std::vector<T*>& tiles, std::vector<std::unique_ptr<T[]>>& chunks,
+          std::uint32_t index) const;
+  void start(CellId target) const;
+  void widen() const;
+  std::uint32_t heuristic(int x, int y) const;
+  void push(CellId c, std::uint64_t key) const;
   void finish() const;
 
   const GridMoves* moves_;
   CellId goal_;
   // The search state, changed by the const lookups.
-  mutable std::vector<std::uint16_t> narrow_;
-  mutable std::vector<std::uint32_t> wide_;
-  mutable std::vector<std::uint8_t> entered_;   // by which moves, at the final key
-  mutable std::vector<std::uint64_t> orthogonal_, diagonal_;  // (key << 32 | cell)
-  mutable std::size_t head_orthogonal_ = 0, head_diagonal_ = 0;
-  mutable std::uint32_t settled_ = 0;  // values <= this are final
+  mutable bool started_ = false, complete_ = false, wide_ = false;
+  mutable int target_x_ = -1, target_y_ = -1;  // -1: no heuristic
+  mutable std::vector<NarrowTile*> narrow_;   // by tile, null until reached
+  mutable std::vector<WideTile*> wide_tiles_;
+  mutable std::vector<std::unique_ptr<NarrowTile[]>> narrow_chunks_;
+  mutable std::vector<std::unique_ptr<WideTile[]>> wide_chunks_;
+  mutable std::size_t chunk_used_ = 0;  // tiles used in the last chunk
+  mutable std::vector<Entry> entries_;  // the queue's lists, and free ones
+  mutable std::uint32_t free_entry_ = kNoEntry;
+  mutable std::array<std::uint32_t, kBuckets> head_{};
+  mutable std::uint64_t min_key_ = 0;  // no queued key is smaller
+  mutable std::size_t queued_ = 0;
+  mutable std::size_t expanded_ = 0;
+  // Cells reached again, after their expansion, by another move at the
+  // same value, and the successors that move adds (see relax()).
+  mutable std::vector<std::pair<CellId, std::uint32_t>> late_;
 };
 
 // An eager table, fully expanded (tests, benchmarks).

@@ -4,6 +4,7 @@
 // corner cutting, or 4-connected). Bit 0 (stay) is always set on free cells.
 // The hot loops of the distance tables and of PIBT read these masks instead
 // of testing the grid, so they need no bounds checks.
+// The slots of tiled storage are here too (distance_table.hpp).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -42,6 +43,10 @@ class GridMoves {
   // The cell that move m leads to from c (only meaningful if legal).
   CellId target(CellId c, int m) const { return c + delta_[m]; }
   int delta(int m) const { return delta_[m]; }
+  // The map cut into 8 x 8 tiles (row-major): slot(c) is c's tile << 6 |
+  // its index in the tile (row-major), for tables stored by tile.
+  std::uint32_t slot(CellId c) const { return slot_[c]; }
+  std::size_t tiles() const { return tiles_; }
 
  private:
   int width_ = 0;
@@ -50,6 +55,8 @@ class GridMoves {
   std::array<int, kMoveCount> delta_{};
   std::vector<std::uint16_t> mask_;
   std::vector<std::uint16_t> blocked_;
+  std::vector<std::uint32_t> slot_;
+  std::size_t tiles_ = 0;
 };
 
 }  // namespace taut::pibt8

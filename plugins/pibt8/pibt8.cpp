@@ -21,6 +21,14 @@ std::string cell_text(const Grid& g, CellId c) {
   s += ")";
   return s;
 }
+// Cells expanded so far in the distinct tables of a query.
+double cells_expanded(std::vector<const DistanceTable*> tables) {
+  std::sort(tables.begin(), tables.end());
+  tables.erase(std::unique(tables.begin(), tables.end()), tables.end());
+  double n = 0.0;
+  for (const DistanceTable* t : tables) n += double(t->expanded());
+  return n;
+}
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -119,6 +127,7 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, const Deadline& dead
   stats["distance_tables"] = built;
   stats["distance_tables_reused"] = double(query.size()) - built;
   stats["distance_table_ms"] = ms_since(t0);
+  stats["distance_cells_prefetched"] = cells_expanded(tables);
   return Status::success();
 }
 
@@ -218,6 +227,7 @@ Status Pibt8Generator::generate(const Problem& problem, DiscretePlan& out, const
   stats["pibt_steps"] = double(out.steps());
   stats["pibt_ms"] = ms_since(t0);
   stats["distance_table_mb"] = double(cache_.bytes()) / 1048576.0;
+  stats["distance_cells_expanded"] = cells_expanded(tables);
   if (status.ok() && !out.reached_goals && query.horizon == 0)
     log().info("pibt8: stopped after {} steps with agents away from their goals", out.steps());
   return status;

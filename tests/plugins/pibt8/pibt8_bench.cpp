@@ -146,6 +146,29 @@ void BM_DistanceTableRetained(benchmark::State& state) {
 }
 BENCHMARK(BM_DistanceTableRetained)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(4);
 
+// A query's tables as the generator first searches them: one lazy table per
+// goal, searched until the agent's start is final (memory fresh each time).
+void BM_TablesToStarts(benchmark::State& state) {
+  const GridMoves moves(berlin(), 8);
+  const taut::Query q = berlin_query(int(state.range(0)));
+  std::size_t expanded = 0;
+  for (auto _ : state) {
+    std::vector<DistanceTable> tables;
+    tables.reserve(q.size());
+    expanded = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      tables.emplace_back(moves, q.goals[i]);
+      benchmark::DoNotOptimize(tables.back().at(q.starts[i]));
+      expanded += tables.back().expanded();
+    }
+  }
+  state.counters["cells_per_table"] = double(expanded) / double(q.size());
+  state.counters["per_table"] = benchmark::Counter(
+      double(state.iterations()) * double(q.size()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_TablesToStarts)->ArgName("agents")->Arg(100)->Unit(benchmark::kMillisecond);
+
 // The same integer costs with std::priority_queue, for the ratio.
 void BM_DistanceTableBinaryHeap(benchmark::State& state) {
   const GridMoves moves(berlin(), 8);
