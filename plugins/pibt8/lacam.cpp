@@ -172,6 +172,10 @@ Status Lacam::search(const Configuration& starts, const LacamLimits& limits,
     constraints_.resize(std::size_t(low.depth));
     for (const LowNode* l = &low; l->parent; l = l->parent)
       constraints_[l->depth - 1] = l->constraint;
+    if (!goal && limits.max_pibt_calls > 0 && result.pibt_calls >= limits.max_pibt_calls) {
+      result.out_of_budget = true;
+      break;
+    }
     ++result.pibt_calls;
     if (!pibt_.next(top.config, order, constraints_, next)) continue;
     const std::uint64_t h = hash_of(next);

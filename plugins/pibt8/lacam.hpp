@@ -42,6 +42,7 @@ struct LacamLimits {
   std::int64_t max_depth = 0;  // stop when the current path has this many steps
   std::int64_t max_nodes = 0;  // stop after this many configurations (0: no cap)
   std::size_t max_bytes = 0;   // stop when the search holds this much (0: no cap)
+  std::int64_t max_pibt_calls = 0;  // stop unsolved after this many PIBT calls (0: no cap)
   // LaCAM*: after the first solution, improve it until `improve_until`, or
   // max_nodes, or max_bytes, or an exhausted search.
   bool anytime = false;

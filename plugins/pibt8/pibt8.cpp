@@ -75,6 +75,8 @@ Status Pibt8Generator::configure(const Params& params) {
   options_.clearing = params.get_bool("clearing", options_.clearing);
   options_.waiting = params.get_bool("waiting", options_.waiting);
   options_.swap = params.get_bool("swap", options_.swap);
+  options_.fallback_steps = params.get_int("fallback_steps", options_.fallback_steps);
+  if (options_.fallback_steps < 0) params.fail("fallback_steps", "must be >= 0 (0: no fallback)");
   return Status::success();
 }
 
@@ -84,13 +86,14 @@ std::int64_t Pibt8Generator::step_cap(const Grid& grid, double longest_distance)
          4 * std::int64_t(std::ceil(longest_distance));
 }
 
-Status Pibt8Generator::fetch_tables(const Problem& problem, const Deadline& deadline,
+Status Pibt8Generator::fetch_tables(const Problem& problem, int connectivity,
+                                    const Deadline& deadline,
                                     std::vector<const DistanceTable*>& tables, double& longest,
                                     Stats& stats) {
   const Grid& grid = problem.grid;
   const Query& query = problem.query;
   const auto t0 = std::chrono::steady_clock::now();
-  cache_.attach(grid, options_.connectivity);
+  cache_.attach(grid, connectivity);
   cache_.begin_query();
   // Refuse up front what cannot fit: every table of this query may have to
   // be searched in full.
@@ -121,7 +124,7 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, const Deadline& dead
                            "agent " + std::to_string(query.agents[i].id) + ": goal " +
                                cell_text(grid, query.goals[i]) + " is unreachable from start " +
                                cell_text(grid, query.starts[i]) + " with " +
-                               std::to_string(options_.connectivity) + "-connected moves");
+                               std::to_string(connectivity) + "-connected moves");
     longest = std::max(longest, tables[i]->cells(query.starts[i]));
   }
   stats["distance_tables"] = built;
@@ -133,6 +136,29 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, const Deadline& dead
 
 Status Pibt8Generator::generate(const Problem& problem, DiscretePlan& out, const Deadline& deadline,
                                 Stats& stats) {
+  const bool fallback = options_.connectivity == 8 && options_.search == Search::Lacam &&
+                        problem.query.horizon == 0 && options_.fallback_steps > 0;
+  const std::int64_t calls =
+      fallback ? std::max<std::int64_t>(
+                     1, options_.fallback_steps / std::int64_t(std::max<std::size_t>(1, problem.query.size())))
+               : 0;
+  bool capped = false;
+  Status st = plan(problem, options_.connectivity, calls, out, deadline, stats, capped);
+  stats["fallback_connectivity"] = 0.0;
+  if (!capped) return st;
+  log().info("pibt8: no 8-connected solution after {} PIBT calls: searching with 4-connected moves",
+             calls);
+  const double first_ms = stats["pibt_ms"] + stats["distance_table_ms"];
+  st = plan(problem, 4, 0, out, deadline, stats, capped);
+  stats["fallback_connectivity"] = 4.0;
+  stats["fallback_after_ms"] = first_ms;
+  return st;
+}
+
+Status Pibt8Generator::plan(const Problem& problem, int connectivity, std::int64_t max_calls,
+                            DiscretePlan& out, const Deadline& deadline, Stats& stats,
+                            bool& capped) {
+  capped = false;
   const Grid& grid = problem.grid;
   const Query& query = problem.query;
   const auto t_begin = std::chrono::steady_clock::now();
@@ -146,7 +172,8 @@ Status Pibt8Generator::generate(const Problem& problem, DiscretePlan& out, const
   out.configs.push_back(query.starts);
   std::vector<const DistanceTable*> tables;
   double longest = 0.0;  // cells
-  if (Status st = fetch_tables(problem, deadline, tables, longest, stats); !st.ok()) return st;
+  if (Status st = fetch_tables(problem, connectivity, deadline, tables, longest, stats); !st.ok())
+    return st;
 
   // Every pair is checked at twice the largest radius: safe for all pairs.
   const MoveTable collisions(2.0 * query.max_radius());
@@ -168,11 +195,14 @@ Status Pibt8Generator::generate(const Problem& problem, DiscretePlan& out, const
     LacamLimits limits{options_.max_steps, options_.max_nodes,
                        std::size_t(options_.search_mb * 1048576.0)};
     limits.anytime = options_.anytime;
+    limits.max_pibt_calls = max_calls;
     if (options_.anytime_seconds > 0.0)
       limits.improve_until = Deadline(
           t_begin + std::chrono::duration_cast<Deadline::Clock::duration>(
                         std::chrono::duration<double>(options_.anytime_seconds)));
     status = lacam.search(query.starts, limits, deadline, result);
+    capped = max_calls > 0 && result.out_of_budget && !result.solved &&
+             result.pibt_calls >= max_calls;
     if (result.out_of_budget)
       log().info("pibt8: LaCAM stopped at its budget ({} configurations, {:.0f} MB)", result.nodes,
                  double(result.bytes) / 1048576.0);

@@ -33,6 +33,10 @@ struct Pibt8Options {
   bool clearing = true;
   bool waiting = true;
   bool swap = true;  // PIBT's swap operation (pibt.hpp); false for ablations
+  // One-shot 8-connected LaCAM without a solution after this many agent
+  // steps of PIBT (calls x agents) starts again with 4-connected moves
+  // (README.md, "Fallback"); 0: never.
+  std::int64_t fallback_steps = 4000000;
   // Only for tests: false drops the disk-safe rule (vertex and swap checks
   // only), which is not collision-free for disks. Not a parameter.
   bool disk_rule = true;
@@ -56,8 +60,12 @@ class Pibt8Generator : public ConfigurationGenerator {
  private:
   // Agent i's table in tables[i]; `longest` is the largest start-to-goal
   // distance in cells. NoSolution names an agent whose goal is unreachable.
-  Status fetch_tables(const Problem& problem, const Deadline& deadline,
+  Status fetch_tables(const Problem& problem, int connectivity, const Deadline& deadline,
                       std::vector<const DistanceTable*>& tables, double& longest, Stats& stats);
+  // generate() with these moves; LaCAM stops unsolved after `max_calls`
+  // PIBT calls (0: no cap), saying so in `capped`.
+  Status plan(const Problem& problem, int connectivity, std::int64_t max_calls,
+              DiscretePlan& out, const Deadline& deadline, Stats& stats, bool& capped);
 
   Pibt8Options options_;
   DistanceCache cache_;

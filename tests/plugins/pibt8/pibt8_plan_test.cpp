@@ -43,7 +43,11 @@ TEST_P(Pibt8Plans, LegalCollisionFreeAndComplete) {
   ASSERT_TRUE(st.ok()) << st.describe();
   const MoveCounts counts = expect_valid_plan(grid, query, plan, connectivity);
   EXPECT_GT(counts.orthogonal, 0);
-  if (connectivity == 8) EXPECT_GT(counts.diagonal, 0);
+  // Unless the 8-connected search stalled and fell back to 4-connected
+  // moves (FallsBackToFourConnectedMovesAfterItsBudget): at r = 0.45 on
+  // random-32-32-20 it does.
+  if (connectivity == 8 && stats.at("fallback_connectivity") == 0) EXPECT_GT(counts.diagonal, 0);
+  if (radius < 0.4) EXPECT_EQ(stats.at("fallback_connectivity"), 0);
   EXPECT_EQ(stats.at("pibt_steps"), plan.steps());
   EXPECT_EQ(stats.at("distance_tables"), 200);
 }
@@ -82,7 +86,11 @@ TEST_P(Pibt8PlainSteps, LegalAndCollisionFree) {
   ASSERT_TRUE(gen.generate({grid, query}, plan, taut::Deadline::never(), stats).ok());
   EXPECT_GT(plan.steps(), 10);
   const MoveCounts counts = expect_valid_plan(grid, query, plan, connectivity, false);
-  if (connectivity == 8) EXPECT_GT(counts.diagonal, 0);
+  // Unless the 8-connected search stalled and fell back to 4-connected
+  // moves (FallsBackToFourConnectedMovesAfterItsBudget): at r = 0.45 on
+  // random-32-32-20 it does.
+  if (connectivity == 8 && stats.at("fallback_connectivity") == 0) EXPECT_GT(counts.diagonal, 0);
+  if (radius < 0.4) EXPECT_EQ(stats.at("fallback_connectivity"), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Maps, Pibt8PlainSteps,
@@ -195,6 +203,28 @@ TEST(Pibt8Limits, LacamNodeCapStopsTheSearch) {
   EXPECT_LE(plan.steps(), 4);
   EXPECT_FALSE(plan.reached_goals);
   expect_valid_plan(grid, query, plan, 8, false);
+}
+
+// A stalled 8-connected search starts again with 4-connected moves: the plan
+// is then complete, legal and collision-free with orthogonal moves only.
+TEST(Pibt8Search, FallsBackToFourConnectedMovesAfterItsBudget) {
+  const taut::Grid grid = taut::read_movingai_map(map_path(kWarehouse.map));
+  const taut::Query query = random_instance(grid, 50, 11);
+  for (std::int64_t budget : {std::int64_t(0), std::int64_t(50)}) {
+    Pibt8Options opt;
+    opt.fallback_steps = budget;  // 50 agents: one PIBT call
+    Pibt8Generator gen(opt);
+    taut::DiscretePlan plan;
+    taut::Stats stats;
+    ASSERT_TRUE(gen.generate({grid, query}, plan, taut::Deadline::never(), stats).ok());
+    if (budget == 0) {
+      EXPECT_EQ(stats.at("fallback_connectivity"), 0);
+      EXPECT_GT(expect_valid_plan(grid, query, plan, 8).diagonal, 0);
+    } else {
+      EXPECT_EQ(stats.at("fallback_connectivity"), 4);
+      EXPECT_EQ(expect_valid_plan(grid, query, plan, 4).diagonal, 0);
+    }
+  }
 }
 
 TEST(Pibt8Limits, DefaultStepCapGrowsWithTheMapAndTheDistances) {
@@ -310,19 +340,21 @@ TEST(Pibt8Params, BadValuesAreConfigErrorsNamingTheKey) {
   expect_config_error("max_nodes = -1", "max_nodes");
   expect_config_error("search_mb = 0", "search_mb");
   expect_config_error("clearing = 1", "clearing");
+  expect_config_error("fallback_steps = -1", "fallback_steps");
 }
 
 TEST(Pibt8Params, GoodValuesAreRead) {
   Pibt8Generator gen;
   const taut::Params p = taut::Params::from_toml(
       "connectivity = 4\nmax_steps = 99\nseed = -5\ntable_cache_mb = 8\nsearch = \"none\"\n"
-      "max_nodes = 7\nsearch_mb = 64\nclearing = false");
+      "max_nodes = 7\nsearch_mb = 64\nclearing = false\nfallback_steps = 12");
   ASSERT_TRUE(gen.configure(p).ok());
   EXPECT_EQ(gen.options().connectivity, 4);
   EXPECT_EQ(gen.options().search, taut::pibt8::Search::None);
   EXPECT_EQ(gen.options().max_nodes, 7);
   EXPECT_EQ(gen.options().search_mb, 64.0);
   EXPECT_FALSE(gen.options().clearing);
+  EXPECT_EQ(gen.options().fallback_steps, 12);
   EXPECT_EQ(gen.options().max_steps, 99);
   EXPECT_EQ(gen.options().seed, -5);
   EXPECT_EQ(gen.options().table_cache_mb, 8.0);
