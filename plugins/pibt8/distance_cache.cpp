@@ -53,15 +53,13 @@ void DistanceCache::attach(const Grid& grid, int connectivity) {
   attached_ = true;
   slots_.clear();
   moves_ = GridMoves(grid, connectivity);
-  slots_.resize(grid.size());
   held_ = 0;
 }
 
 std::size_t DistanceCache::bytes() const {
   std::size_t total = 0;
-  if (held_ > 0)
-    for (const Slot& s : slots_)
-      if (s.table) total += s.table->bytes();
+  for (const auto& [goal, s] : slots_)
+    if (s.table) total += s.table->bytes();
   return total;
 }
 
@@ -72,9 +70,10 @@ bool DistanceCache::reserve(const std::vector<CellId>& goals, std::size_t budget
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
   std::size_t fresh = 0, kept = 0;
   for (CellId g : distinct) {
-    if (slots_[g].table) {
-      slots_[g].last_used = epoch_;  // in use: never evicted below
-      kept += slots_[g].table->bytes();
+    const auto it = slots_.find(g);
+    if (it != slots_.end() && it->second.table) {
+      it->second.last_used = epoch_;  // in use: never evicted below
+      kept += it->second.table->bytes();
     } else {
       ++fresh;
     }
@@ -162,18 +161,16 @@ Status DistanceCache::prefetch(const std::vector<CellId>& goals, const std::vect
 void DistanceCache::evict(std::size_t budget_bytes) {
   std::size_t total = bytes();
   if (total <= budget_bytes) return;
-  std::vector<CellId> old;
-  for (CellId c = 0; c < CellId(slots_.size()); ++c)
-    if (slots_[c].table && slots_[c].last_used < epoch_) old.push_back(c);
-  std::sort(old.begin(), old.end(), [this](CellId a, CellId b) {
-    return slots_[a].last_used < slots_[b].last_used ||
-           (slots_[a].last_used == slots_[b].last_used && a < b);
-  });
-  for (CellId c : old) {
+  std::vector<std::pair<std::uint64_t, CellId>> old;  // (last used, goal)
+  for (const auto& [goal, s] : slots_)
+    if (s.table && s.last_used < epoch_) old.emplace_back(s.last_used, goal);
+  std::sort(old.begin(), old.end());
+  for (const auto& [used, goal] : old) {
     if (total <= budget_bytes) break;
-    total -= slots_[c].table->bytes();
+    const auto it = slots_.find(goal);
+    total -= it->second.table->bytes();
     --held_;
-    slots_[c].table.reset();
+    slots_.erase(it);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "distance_table.hpp"
@@ -61,7 +62,9 @@ class DistanceCache {
   std::uint64_t fingerprint_ = 0;
   bool attached_ = false;
   GridMoves moves_;
-  std::vector<Slot> slots_;  // indexed by goal cell
+  // By goal cell (a map, not a vector of all cells: a query touches only
+  // the memory of its own goals).
+  std::unordered_map<CellId, Slot> slots_;
   std::uint64_t epoch_ = 0;
   std::size_t held_ = 0;
 };

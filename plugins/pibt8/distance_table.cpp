@@ -8,8 +8,9 @@ namespace taut::pibt8 {
 
 namespace {
 
-// Tiles per chunk: 32 narrow tiles are 6.4 KB.
-constexpr std::size_t kTilesPerChunk = 32;
+// Tiles per chunk: 8 narrow tiles are 1.6 KB (a table wastes at most one
+// partly used chunk).
+constexpr std::size_t kTilesPerChunk = 8;
 
 // Moves 1..8 as bits 0..7.
 inline std::uint32_t move_bit(int m) { return 1u << (m - 1); }
@@ -57,8 +58,22 @@ const CanonicalTable kCanonical;
 
 }  // namespace
 
+DistanceTable::TileIndex::TileIndex(std::size_t tiles) {
+  if (tiles < 0xFFFF)
+    small.assign(tiles, 0);
+  else
+    large.assign(tiles, 0);
+}
+
+void DistanceTable::TileIndex::set(std::uint32_t tile, std::uint32_t i) {
+  if (small.empty())
+    large[tile] = i;
+  else
+    small[tile] = std::uint16_t(i);
+}
+
 DistanceTable::DistanceTable(const GridMoves& moves, CellId goal)
-    : moves_(&moves), goal_(goal), narrow_(moves.tiles(), nullptr) {
+    : moves_(&moves), goal_(goal), index_(moves.tiles()) {
   head_.fill(kNoEntry);
 }
 DistanceTable::DistanceTable(DistanceTable&&) noexcept = default;
@@ -68,7 +83,7 @@ DistanceTable::~DistanceTable() = default;
 std::size_t DistanceTable::bytes() const {
   return narrow_chunks_.size() * kTilesPerChunk * sizeof(NarrowTile) +
          wide_chunks_.size() * kTilesPerChunk * sizeof(WideTile) +
-         (narrow_.capacity() + wide_tiles_.capacity()) * sizeof(void*) +
+         (narrow_.capacity() + wide_tiles_.capacity()) * sizeof(void*) + index_.bytes() +
          entries_.capacity() * sizeof(Entry) + late_.capacity() * sizeof(late_[0]);
 }
 
@@ -84,27 +99,26 @@ T* DistanceTable::tile(std::vector<T*>& tiles, std::vector<std::unique_ptr<T[]>>
   t->expanded = 0;
   std::fill(std::begin(t->entered), std::end(t->entered), std::uint8_t(0));
   std::fill(std::begin(t->value), std::end(t->value), typename T::value_type(~0u));
-  tiles[index] = t;
+  tiles.push_back(t);
+  if (index != kNoEntry) index_.set(index, std::uint32_t(tiles.size()));
   return t;
 }
 
 void DistanceTable::widen() const {
-  // Distances may outgrow 16 bits: widen every tile once.
+  // Distances may outgrow 16 bits: widen every tile once, in the same order
+  // (the index stays).
   std::vector<NarrowTile*> narrow;
   narrow.swap(narrow_);
   std::vector<std::unique_ptr<NarrowTile[]>> chunks;
   chunks.swap(narrow_chunks_);
   wide_ = true;
   chunk_used_ = kTilesPerChunk;
-  wide_tiles_.assign(narrow.size(), nullptr);
-  for (std::size_t k = 0; k < narrow.size(); ++k) {
-    if (!narrow[k]) continue;
-    WideTile* w = tile(wide_tiles_, wide_chunks_, std::uint32_t(k));
-    w->expanded = narrow[k]->expanded;
+  for (const NarrowTile* n : narrow) {
+    WideTile* w = tile(wide_tiles_, wide_chunks_, kNoEntry);
+    w->expanded = n->expanded;
     for (int i = 0; i < 64; ++i) {
-      w->entered[i] = narrow[k]->entered[i];
-      const std::uint16_t v = narrow[k]->value[i];
-      w->value[i] = v == kNarrowUnreachable ? kUnreachable : v;
+      w->entered[i] = n->entered[i];
+      w->value[i] = n->value[i] == kNarrowUnreachable ? kUnreachable : n->value[i];
     }
   }
 }
@@ -166,7 +180,7 @@ void DistanceTable::relax(std::vector<T*>& tiles, CellId u, std::uint32_t g,
     const int m = __builtin_ctz(next) + 1;
     const CellId v = moves.target(u, m);
     const std::uint32_t sv = moves.slot(v);
-    T* t = tiles[sv >> 6];
+    T* t = find(tiles, sv >> 6);
     if (!t) {
       if constexpr (std::is_same_v<T, NarrowTile>)
         t = tile(tiles, narrow_chunks_, sv >> 6);
@@ -181,7 +195,9 @@ void DistanceTable::relax(std::vector<T*>& tiles, CellId u, std::uint32_t g,
       // Final already, now reached at its value by another move: an equal
       // key let it be expanded before this cell. It owes the canonical
       // successors of that move too (none was expanded wrongly meanwhile:
-      // their keys are no smaller than the current one).
+      // their keys are no smaller than the current one). This happens
+      // often; without it the tests found no wrong value (other equal paths
+      // cover), but the argument that every value is exact needs it.
       if (canonical && nd == old && !(t->entered[k] & bit)) {
         const std::uint32_t around = moves.blocked_around(v) >> 1;
         const std::uint32_t had = kCanonical.of(t->entered[k], around);
@@ -210,7 +226,7 @@ DistanceTable::Run DistanceTable::search(std::vector<T*>& tiles, CellId c,
   const std::uint32_t want = c == kNoCell ? 0 : moves.slot(c);
   for (std::uint32_t budget = 0;; ++budget) {
     if (c != kNoCell) {
-      const T* t = tiles[want >> 6];
+      const T* t = find(tiles, want >> 6);
       if (t && (t->expanded >> (want & 63) & 1)) return Run::Done;
     }
     if (queued_ == 0) {
@@ -232,7 +248,7 @@ DistanceTable::Run DistanceTable::search(std::vector<T*>& tiles, CellId c,
     free_entry_ = e;
     --queued_;
     const std::uint32_t su = moves.slot(u);
-    T* t = tiles[su >> 6];
+    T* t = find(tiles, su >> 6);
     const unsigned k = su & 63;
     if (t->expanded >> k & 1) continue;  // a stale entry
     t->expanded |= std::uint64_t(1) << k;
@@ -246,7 +262,7 @@ DistanceTable::Run DistanceTable::search(std::vector<T*>& tiles, CellId c,
       const auto [v, owed] = late_.back();
       late_.pop_back();
       const std::uint32_t sv = moves.slot(v);
-      relax(tiles, v, tiles[sv >> 6]->value[sv & 63], owed);
+      relax(tiles, v, find(tiles, sv >> 6)->value[sv & 63], owed);
     }
   }
 }
@@ -268,10 +284,10 @@ std::uint32_t DistanceTable::settle(CellId c) const {
   if (c == kNoCell) return kUnreachable;
   const std::uint32_t s = moves_->slot(c);
   if (wide_) {
-    const WideTile* t = wide_tiles_[s >> 6];
+    const WideTile* t = find(wide_tiles_, s >> 6);
     return t && (t->expanded >> (s & 63) & 1) ? t->value[s & 63] : kUnreachable;
   }
-  const NarrowTile* t = narrow_[s >> 6];
+  const NarrowTile* t = find(narrow_, s >> 6);
   return t && (t->expanded >> (s & 63) & 1) ? t->value[s & 63] : kUnreachable;
 }
 

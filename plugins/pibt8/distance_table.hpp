@@ -63,12 +63,14 @@ class DistanceTable {
   // two threads at once.
   std::uint32_t at(CellId c) const {
     const std::uint32_t s = moves_->slot(c);
-    if (!wide_) {
-      const NarrowTile* t = narrow_[s >> 6];
-      if (t && (t->expanded >> (s & 63) & 1)) return t->value[s & 63];
-    } else {
-      const WideTile* t = wide_tiles_[s >> 6];
-      if (t && (t->expanded >> (s & 63) & 1)) return t->value[s & 63];
+    if (const std::uint32_t i = index_.get(s >> 6)) {
+      if (!wide_) {
+        const NarrowTile* t = narrow_[i - 1];
+        if (t->expanded >> (s & 63) & 1) return t->value[s & 63];
+      } else {
+        const WideTile* t = wide_tiles_[i - 1];
+        if (t->expanded >> (s & 63) & 1) return t->value[s & 63];
+      }
     }
     return settle(c);
   }
@@ -98,6 +100,16 @@ class DistanceTable {
   using NarrowTile = Tile<std::uint16_t>;
   using WideTile = Tile<std::uint32_t>;
   enum class Run { Done, Expired, Widen };
+  // Tile -> 1 + its place in the tiles reached (0: not reached), in 16 bits
+  // where the map has few enough tiles (2 bytes per 64 cells per table).
+  struct TileIndex {
+    std::vector<std::uint16_t> small;
+    std::vector<std::uint32_t> large;
+    explicit TileIndex(std::size_t tiles);
+    std::uint32_t get(std::uint32_t tile) const { return small.empty() ? large[tile] : small[tile]; }
+    void set(std::uint32_t tile, std::uint32_t i);
+    std::size_t bytes() const { return small.capacity() * 2 + large.capacity() * 4; }
+  };
   static constexpr std::uint32_t kNoEntry = 0xFFFFFFFFu;
   static constexpr std::size_t kBuckets = 128;  // > 2 * kDiagonalCost
   struct Entry {
@@ -109,6 +121,11 @@ class DistanceTable {
   // Expands until c (kNoCell: nothing) is final or the queue is empty; false
   // if the deadline passed first.
   bool expand(CellId c, const Deadline* deadline) const;
+  template <class T>
+  T* find(const std::vector<T*>& tiles, std::uint32_t tile) const {
+    const std::uint32_t i = index_.get(tile);
+    return i ? tiles[i - 1] : nullptr;
+  }
   template <class T>
   Run search(std::vector<T*>& tiles, CellId c, const Deadline* deadline) const;
   template <class T>
@@ -127,7 +144,8 @@ class DistanceTable {
   // The search state, changed by the const lookups.
   mutable bool started_ = false, complete_ = false, wide_ = false;
   mutable int target_x_ = -1, target_y_ = -1;  // -1: no heuristic
-  mutable std::vector<NarrowTile*> narrow_;   // by tile, null until reached
+  mutable TileIndex index_;
+  mutable std::vector<NarrowTile*> narrow_;  // the tiles reached, in order
   mutable std::vector<WideTile*> wide_tiles_;
   mutable std::vector<std::unique_ptr<NarrowTile[]>> narrow_chunks_;
   mutable std::vector<std::unique_ptr<WideTile[]>> wide_chunks_;

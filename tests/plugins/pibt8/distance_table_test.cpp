@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <queue>
+#include <random>
 
 #include "distance_cache.hpp"
 #include "pibt8.hpp"
@@ -98,7 +99,8 @@ TEST(Pibt8DistanceTable, EqualsReferenceOctileDijkstraOnANonSquareMap) {
 
 // The same integer costs over all eight moves with a binary heap: the table
 // must agree exactly, which checks the canonical pruning of successors.
-std::vector<std::uint32_t> integer_distances(const taut::Grid& g, taut::CellId goal) {
+std::vector<std::uint32_t> integer_distances(const taut::Grid& g, taut::CellId goal,
+                                             int connectivity = 8) {
   std::vector<std::uint32_t> d(g.size(), DistanceTable::kUnreachable);
   using Item = std::pair<std::uint32_t, taut::CellId>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
@@ -108,7 +110,7 @@ std::vector<std::uint32_t> integer_distances(const taut::Grid& g, taut::CellId g
     const auto [dc, c] = open.top();
     open.pop();
     if (dc > d[c]) continue;
-    for (int m = 1; m < 9; ++m) {
+    for (int m = 1; m < (connectivity == 8 ? 9 : 5); ++m) {
       const auto [dx, dy] = taut::kMoves[m];
       if (!taut::move_allowed(g, g.x_of(c), g.y_of(c), dx, dy)) continue;
       const taut::CellId n = g.id(g.x_of(c) + dx, g.y_of(c) + dy);
@@ -139,6 +141,55 @@ TEST(Pibt8DistanceTable, CanonicalSearchIsExactOnObstacleRichMaps) {
             << name << " goal " << goal << " cell (" << g.x_of(c) << ", " << g.y_of(c) << ")";
     }
     EXPECT_GT(goals, 50);
+  }
+}
+
+// A non-square grid with scattered obstacles: corners to cut everywhere.
+taut::Grid scattered(int width, int height, double density, std::uint32_t seed) {
+  taut::Grid g(width, height);
+  std::mt19937 rng(seed);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      if (std::uniform_real_distribution<double>(0, 1)(rng) < density) g.set_blocked(x, y, true);
+  return g;
+}
+
+// The lazy, goal-directed search (A* toward the first cell asked, resumed
+// for later lookups) against a textbook Dijkstra over every legal move:
+// every value, whatever the order of lookups, 8- and 4-connected.
+TEST(Pibt8DistanceTable, GoalDirectedSearchEqualsPlainDijkstra) {
+  const taut::Grid warehouse = taut::read_movingai_map(map_path("warehouse-20-40-10-2-1.map"));
+  const taut::Grid grids[] = {warehouse, scattered(67, 29, 0.3, 4), scattered(29, 71, 0.15, 9)};
+  std::mt19937 rng(11);
+  for (const taut::Grid& g : grids) {
+    ASSERT_NE(g.width(), g.height());
+    std::vector<taut::CellId> cells;
+    for (taut::CellId c = 0; c < taut::CellId(g.size()); ++c)
+      if (g.free(c)) cells.push_back(c);
+    for (int connectivity : {8, 4}) {
+      const GridMoves moves(g, connectivity);
+      for (int k = 0; k < 8; ++k) {
+        const taut::CellId goal = cells[rng() % cells.size()];
+        const taut::CellId start = cells[rng() % cells.size()];
+        const std::vector<std::uint32_t> ref = integer_distances(g, goal, connectivity);
+        const DistanceTable t(moves, goal);
+        ASSERT_EQ(t.at(start), ref[start]) << "goal " << goal << " start " << start;
+        if (ref[start] != DistanceTable::kUnreachable && ref[start] > 20 * 29)
+          EXPECT_LT(t.expanded(), cells.size());  // the search stopped early
+        // Cells near the start first (as PIBT asks), then anywhere.
+        for (int q = 0; q < 300; ++q) {
+          const int x = g.x_of(start) + int(rng() % 9) - 4, y = g.y_of(start) + int(rng() % 9) - 4;
+          if (!g.free(x, y)) continue;
+          ASSERT_EQ(t.at(g.id(x, y)), ref[g.id(x, y)]) << "goal " << goal << " cell " << g.id(x, y);
+        }
+        for (int q = 0; q < 300; ++q) {
+          const taut::CellId c = cells[rng() % cells.size()];
+          ASSERT_EQ(t.at(c), ref[c]) << "goal " << goal << " cell " << c;
+        }
+        for (taut::CellId c = 0; c < taut::CellId(g.size()); ++c)
+          ASSERT_EQ(t.at(c), ref[c]) << "goal " << goal << " cell " << c << " c" << connectivity;
+      }
+    }
   }
 }
 
@@ -240,8 +291,9 @@ TEST(Pibt8DistanceCache, EvictsOnlyTablesNotInUse) {
   const taut::Grid g = taut::read_movingai_map(map_path("random-32-32-20.map"));
   taut::pibt8::Pibt8Options opt;
   // Room for one query's 20 open tables (estimated at 100 KB) and for
-  // some 25 complete ones (2 KB each) of older queries, not for all 60.
-  opt.table_cache_mb = 0.2;
+  // some 8 of the older queries' tables (about 3 KB each: 16 tiles), not
+  // for all 60.
+  opt.table_cache_mb = 0.12;
   taut::pibt8::Pibt8Generator gen(opt);
   taut::DiscretePlan plan;
   taut::Stats stats;
