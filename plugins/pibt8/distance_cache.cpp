@@ -113,10 +113,16 @@ Status DistanceCache::prefetch(const std::vector<CellId>& goals, const std::vect
   }
   const unsigned workers = std::max(1u, std::min<unsigned>(threads, unsigned(tasks / 8)));
   std::atomic<bool> stop{false}, expired{false};
+  // Tasks are taken one at a time by whichever worker is free (a worker
+  // descheduled on a shared machine holds up no one); each table is
+  // searched by one thread, and its values are exact, so the result is the
+  // same for any count and any interleaving.
+  std::atomic<std::size_t> next_task{0};
   std::vector<std::exception_ptr> errors(workers);
   auto work = [&](unsigned w) {
     try {
-      for (std::size_t k = w; k < tasks && !stop.load(std::memory_order_relaxed); k += workers) {
+      for (std::size_t k = next_task++; k < tasks && !stop.load(std::memory_order_relaxed);
+           k = next_task++) {
         if (before_search) before_search(table[k]->goal());
         for (std::size_t p = first[k]; p < first[k + 1]; ++p) {
           if (!table[k]->settle_before(pairs[p].second, deadline)) {
