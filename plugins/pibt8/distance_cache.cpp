@@ -53,15 +53,13 @@ void DistanceCache::attach(const Grid& grid, int connectivity) {
   attached_ = true;
   slots_.clear();
   moves_ = GridMoves(grid, connectivity);
-  slots_.resize(grid.size());
   held_ = 0;
 }
 
 std::size_t DistanceCache::bytes() const {
   std::size_t total = 0;
-  if (held_ > 0)
-    for (const Slot& s : slots_)
-      if (s.table) total += s.table->bytes();
+  for (const auto& [goal, s] : slots_)
+    if (s.table) total += s.table->bytes();
   return total;
 }
 
@@ -72,9 +70,10 @@ bool DistanceCache::reserve(const std::vector<CellId>& goals, std::size_t budget
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
   std::size_t fresh = 0, kept = 0;
   for (CellId g : distinct) {
-    if (slots_[g].table) {
-      slots_[g].last_used = epoch_;  // in use: never evicted below
-      kept += slots_[g].table->bytes();
+    const auto it = slots_.find(g);
+    if (it != slots_.end() && it->second.table) {
+      it->second.last_used = epoch_;  // in use: never evicted below
+      kept += it->second.table->bytes();
     } else {
       ++fresh;
     }
@@ -118,10 +117,16 @@ Status DistanceCache::prefetch(const std::vector<CellId>& goals, const std::vect
   }
   const unsigned workers = std::max(1u, std::min<unsigned>(threads, unsigned(tasks / 8)));
   std::atomic<bool> stop{false}, expired{false};
+  // Tasks are taken one at a time by whichever worker is free (a worker
+  // descheduled on a shared machine holds up no one); each table is
+  // searched by one thread, and its values are exact, so the result is the
+  // same for any count and any interleaving.
+  std::atomic<std::size_t> next_task{0};
   std::vector<std::exception_ptr> errors(workers);
   auto work = [&](unsigned w) {
     try {
-      for (std::size_t k = w; k < tasks && !stop.load(std::memory_order_relaxed); k += workers) {
+      for (std::size_t k = next_task++; k < tasks && !stop.load(std::memory_order_relaxed);
+           k = next_task++) {
         if (before_search) before_search(table[k]->goal());
         for (std::size_t p = first[k]; p < first[k + 1]; ++p) {
           if (!table[k]->settle_before(pairs[p].second, deadline)) {
@@ -167,18 +172,16 @@ Status DistanceCache::prefetch(const std::vector<CellId>& goals, const std::vect
 void DistanceCache::evict(std::size_t budget_bytes) {
   std::size_t total = bytes();
   if (total <= budget_bytes) return;
-  std::vector<CellId> old;
-  for (CellId c = 0; c < CellId(slots_.size()); ++c)
-    if (slots_[c].table && slots_[c].last_used < epoch_) old.push_back(c);
-  std::sort(old.begin(), old.end(), [this](CellId a, CellId b) {
-    return slots_[a].last_used < slots_[b].last_used ||
-           (slots_[a].last_used == slots_[b].last_used && a < b);
-  });
-  for (CellId c : old) {
+  std::vector<std::pair<std::uint64_t, CellId>> old;  // (last used, goal)
+  for (const auto& [goal, s] : slots_)
+    if (s.table && s.last_used < epoch_) old.emplace_back(s.last_used, goal);
+  std::sort(old.begin(), old.end());
+  for (const auto& [used, goal] : old) {
     if (total <= budget_bytes) break;
-    total -= slots_[c].table->bytes();
+    const auto it = slots_.find(goal);
+    total -= it->second.table->bytes();
     --held_;
-    slots_[c].table.reset();
+    slots_.erase(it);
   }
 }
 
