@@ -79,7 +79,7 @@ bool DistanceCache::reserve(const std::vector<CellId>& goals, std::size_t budget
     }
   }
   needed = kept + (eager_threads > 0
-                       ? fresh * moves_.size() * sizeof(std::uint16_t) +
+                       ? fresh * moves_.tiles() * 64 * sizeof(std::uint16_t) +
                              std::min<std::size_t>(fresh, eager_threads) * moves_.size() *
                                  DistanceTable::kOpenBytesPerCell
                        : fresh * moves_.size() * DistanceTable::kOpenBytesPerCell);

@@ -84,7 +84,8 @@ std::size_t DistanceTable::bytes() const {
   return narrow_chunks_.size() * kTilesPerChunk * sizeof(NarrowTile) +
          wide_chunks_.size() * kTilesPerChunk * sizeof(WideTile) +
          (narrow_.capacity() + wide_tiles_.capacity()) * sizeof(void*) + index_.bytes() +
-         entries_.capacity() * sizeof(Entry) + late_.capacity() * sizeof(late_[0]);
+         entries_.capacity() * sizeof(Entry) + late_.capacity() * sizeof(late_[0]) +
+         flat_.capacity() * sizeof(flat_[0]) + flat_wide_.capacity() * sizeof(flat_wide_[0]);
 }
 
 template <class T>
@@ -167,6 +168,30 @@ void DistanceTable::finish() const {
   free_entry_ = kNoEntry;
   head_.fill(kNoEntry);
   queued_ = 0;
+  compact();
+}
+
+void DistanceTable::compact() const {
+  // The final values of the tiles reached, by slot; the rest unreachable.
+  const auto flatten = [&](const auto& tiles, auto& flat, auto unreachable) {
+    flat.assign(moves_->tiles() * 64, unreachable);
+    for (std::uint32_t tile = 0; tile < moves_->tiles(); ++tile) {
+      const std::uint32_t i = index_.get(tile);
+      if (!i) continue;
+      const auto* t = tiles[i - 1];
+      for (unsigned k = 0; k < 64; ++k)
+        if (t->expanded >> k & 1) flat[std::size_t(tile) * 64 + k] = t->value[k];
+    }
+  };
+  if (wide_)
+    flatten(wide_tiles_, flat_wide_, kUnreachable);
+  else
+    flatten(narrow_, flat_, kNarrowUnreachable);
+  std::vector<NarrowTile*>().swap(narrow_);
+  std::vector<WideTile*>().swap(wide_tiles_);
+  std::vector<std::unique_ptr<NarrowTile[]>>().swap(narrow_chunks_);
+  std::vector<std::unique_ptr<WideTile[]>>().swap(wide_chunks_);
+  index_ = TileIndex(0);
 }
 
 // Relaxes the moves `next` (bits 0..7) out of u, final at value g.
@@ -283,6 +308,7 @@ std::uint32_t DistanceTable::settle(CellId c) const {
   if (!complete_) expand(c, nullptr);
   if (c == kNoCell) return kUnreachable;
   const std::uint32_t s = moves_->slot(c);
+  if (complete_) return final_value(s);
   if (wide_) {
     const WideTile* t = find(wide_tiles_, s >> 6);
     return t && (t->expanded >> (s & 63) & 1) ? t->value[s & 63] : kUnreachable;

@@ -23,12 +23,14 @@
 // orthogonal moves, Sturtevant and Rabin, IJCAI 2016): about two per cell
 // instead of eight.
 //
-// Storage is sparse: the map is cut into 8 x 8 tiles, and a tile's values
+// Storage is sparse while the search runs: the map is cut into 8 x 8 tiles, and a tile's values
 // (uint16, or uint32 once a distance may not fit), entering moves and
 // expanded bits are
 // allocated, from chunks owned by the table, when the search first reaches
 // it, so a table costs memory, and first-touch page faults, only where its
-// search went.
+// search went. A table whose search has ended is compacted into one flat
+// array of values (2 bytes per cell, or 4 if wide), so complete tables kept
+// for a long run cost no more than plain Dijkstra tables.
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -63,6 +65,7 @@ class DistanceTable {
   // two threads at once.
   std::uint32_t at(CellId c) const {
     const std::uint32_t s = moves_->slot(c);
+    if (complete_) return final_value(s);
     if (const std::uint32_t i = index_.get(s >> 6)) {
       if (!wide_) {
         const NarrowTile* t = narrow_[i - 1];
@@ -118,6 +121,12 @@ class DistanceTable {
   };
 
   std::uint32_t settle(CellId c) const;
+  std::uint32_t final_value(std::uint32_t slot) const {
+    if (wide_) return flat_wide_[slot];
+    const std::uint16_t v = flat_[slot];
+    return v == kNarrowUnreachable ? kUnreachable : v;
+  }
+  void compact() const;
   // Expands until c (kNoCell: nothing) is final or the queue is empty; false
   // if the deadline passed first.
   bool expand(CellId c, const Deadline* deadline) const;
@@ -159,6 +168,9 @@ class DistanceTable {
   // Cells reached again, after their expansion, by another move at the
   // same value, and the successors that move adds (see relax()).
   mutable std::vector<std::pair<CellId, std::uint32_t>> late_;
+  // The values by slot once the search has ended (the tiles are freed).
+  mutable std::vector<std::uint16_t> flat_;
+  mutable std::vector<std::uint32_t> flat_wide_;
 };
 
 // An eager table, fully expanded (tests, benchmarks).

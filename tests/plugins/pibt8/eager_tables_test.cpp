@@ -18,6 +18,11 @@ const taut::Grid& warehouse() {  // 321 x 123, one-wide aisles
   return g;
 }
 
+// The cells of the 8 x 8 tiles covering the map, obstacles and the margin included.
+std::size_t tiled_cells() {
+  return std::size_t((warehouse().width() + 7) / 8) * ((warehouse().height() + 7) / 8) * 64;
+}
+
 TEST(Pibt8EagerTables, CompleteTablesAndTheSamePlanAsLazyOnes) {
   const taut::Query q = taut::random_query(warehouse(), 40, 0.35, 3, 8);
   taut::DiscretePlan plans[2];
@@ -28,8 +33,8 @@ TEST(Pibt8EagerTables, CompleteTablesAndTheSamePlanAsLazyOnes) {
     taut::pibt8::Pibt8Generator gen(opt);
     taut::Stats stats;
     ASSERT_TRUE(gen.generate({warehouse(), q}, plans[eager], taut::Deadline::never(), stats).ok());
-    if (eager)  // every table complete: the value array only
-      EXPECT_EQ(gen.cache().bytes(), gen.cache().tables() * warehouse().size() * sizeof(std::uint16_t));
+    if (eager)  // every table complete and compacted: one value per cell of the map's 8 x 8 tiles
+      EXPECT_EQ(gen.cache().bytes(), gen.cache().tables() * tiled_cells() * sizeof(std::uint16_t));
   }
   EXPECT_EQ(plans[0].configs, plans[1].configs);
   expect_valid_plan(warehouse(), q, plans[1], 8);
