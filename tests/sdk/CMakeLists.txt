@@ -10,6 +10,7 @@ taut_add_test(sdk_module_check_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/module_c
 # and configs relative to itself, and the package files.
 add_test(NAME sdk_install_test
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 "-DSANITIZE=${TAUT_SANITIZE}"
                  -DPREFIX=${PROJECT_BINARY_DIR}/tests/install-prefix -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(sdk_install_test PROPERTIES TIMEOUT 300 RESOURCE_LOCK install_prefix)
 taut_add_test(sdk_stage_stats_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/stage_stats_test.cpp

@@ -40,8 +40,15 @@ foreach(f cmake/taut/tautConfig.cmake cmake/taut/tautConfigVersion.cmake cmake/t
   check("EXISTS ${libdir}/${f}" "${f} is not installed in ${libdir}")
 endforeach()
 
-# No source or build folder compiled into the binary or the library.
-foreach(bin ${P}/bin/taut ${libtaut})
+# No source or build folder compiled into the binary or the library. A
+# sanitized build is exempt: UndefinedBehaviorSanitizer compiles each check's
+# source file name into the program, by design, to name it in its reports.
+if(SANITIZE)
+  set(path_checked)
+else()
+  set(path_checked ${P}/bin/taut ${libtaut})
+endif()
+foreach(bin ${path_checked})
   foreach(dir ${SOURCE_DIR} ${BUILD_DIR})
     file(STRINGS ${bin} hits REGEX "${dir}")
     check("NOT hits" "${bin} contains the path ${dir}: ${hits}")
