@@ -1,6 +1,8 @@
 taut_add_plugin(pibt8 SOURCES
+  chunk_pool.cpp
   distance_cache.cpp
   distance_table.cpp
+  huge_buffer.cpp
   grid_moves.cpp
   lacam.cpp
   lacam_star.cpp

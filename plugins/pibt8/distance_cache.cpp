@@ -92,7 +92,7 @@ const DistanceTable& DistanceCache::get(CellId goal, bool& built) {
   Slot& s = slots_[goal];
   built = !s.table;
   if (built) {
-    s.table = std::make_unique<DistanceTable>(moves_, goal);
+    s.table = std::make_unique<DistanceTable>(moves_, goal, &pools_);
     ++held_;
   }
   s.last_used = epoch_;

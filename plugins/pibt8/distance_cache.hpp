@@ -67,6 +67,7 @@ class DistanceCache {
   std::uint64_t fingerprint_ = 0;
   bool attached_ = false;
   GridMoves moves_;
+  DistanceTable::Pools pools_;  // before slots_: outlives the tables
   // By goal cell (a map, not a vector of all cells: a query touches only
   // the memory of its own goals).
   std::unordered_map<CellId, Slot> slots_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <new>
 #include <type_traits>
 
 namespace taut::pibt8 {
@@ -72,8 +73,11 @@ void DistanceTable::TileIndex::set(std::uint32_t tile, std::uint32_t i) {
     small[tile] = std::uint16_t(i);
 }
 
-DistanceTable::DistanceTable(const GridMoves& moves, CellId goal)
-    : moves_(&moves), goal_(goal), index_(moves.tiles()) {
+DistanceTable::Pools::Pools()
+    : narrow(sizeof(NarrowTile) * kTilesPerChunk), wide(sizeof(WideTile) * kTilesPerChunk) {}
+
+DistanceTable::DistanceTable(const GridMoves& moves, CellId goal, Pools* pools)
+    : moves_(&moves), goal_(goal), pools_(pools), index_(moves.tiles()) {
   head_.fill(kNoEntry);
 }
 DistanceTable::DistanceTable(DistanceTable&&) noexcept = default;
@@ -89,11 +93,17 @@ std::size_t DistanceTable::bytes() const {
 }
 
 template <class T>
-T* DistanceTable::tile(std::vector<T*>& tiles, std::vector<std::unique_ptr<T[]>>& chunks,
+T* DistanceTable::tile(std::vector<T*>& tiles, std::vector<Chunk<T>>& chunks,
                        std::uint32_t index) const {
   if (chunk_used_ == kTilesPerChunk || chunks.empty()) {
     // Uninitialised: only the tiles handed out are ever touched.
-    chunks.emplace_back(new T[kTilesPerChunk]);
+    ChunkPool* pool = nullptr;
+    if (pools_) pool = std::is_same_v<T, NarrowTile> ? &pools_->narrow : &pools_->wide;
+    T* memory = pool ? static_cast<T*>(pool->allocate()) : new T[kTilesPerChunk];
+    if (pool)
+      for (std::size_t k = 0; k < kTilesPerChunk; ++k) new (memory + k) T;
+    Chunk<T> chunk(memory, ChunkDeleter<T>{pool});
+    chunks.push_back(std::move(chunk));
     chunk_used_ = 0;
   }
   T* t = &chunks.back()[chunk_used_++];
@@ -110,7 +120,7 @@ void DistanceTable::widen() const {
   // (the index stays).
   std::vector<NarrowTile*> narrow;
   narrow.swap(narrow_);
-  std::vector<std::unique_ptr<NarrowTile[]>> chunks;
+  std::vector<Chunk<NarrowTile>> chunks;
   chunks.swap(narrow_chunks_);
   wide_ = true;
   chunk_used_ = kTilesPerChunk;
@@ -189,8 +199,8 @@ void DistanceTable::compact() const {
     flatten(narrow_, flat_, kNarrowUnreachable);
   std::vector<NarrowTile*>().swap(narrow_);
   std::vector<WideTile*>().swap(wide_tiles_);
-  std::vector<std::unique_ptr<NarrowTile[]>>().swap(narrow_chunks_);
-  std::vector<std::unique_ptr<WideTile[]>>().swap(wide_chunks_);
+  std::vector<Chunk<NarrowTile>>().swap(narrow_chunks_);
+  std::vector<Chunk<WideTile>>().swap(wide_chunks_);
   index_ = TileIndex(0);
 }
 

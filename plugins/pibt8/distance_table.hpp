@@ -26,7 +26,8 @@
 // Storage is sparse while the search runs: the map is cut into 8 x 8 tiles, and a tile's values
 // (uint16, or uint32 once a distance may not fit), entering moves and
 // expanded bits are
-// allocated, from chunks owned by the table, when the search first reaches
+// allocated, from chunks owned by the table (taken from its cache's pools,
+// chunk_pool.hpp, when it has one), when the search first reaches
 // it, so a table costs memory, and first-touch page faults, only where its
 // search went. A table whose search has ended is compacted into one flat
 // array of values (2 bytes per cell, or 4 if wide), so complete tables kept
@@ -36,6 +37,7 @@
 #include <memory>
 #include <vector>
 
+#include "chunk_pool.hpp"
 #include "grid_moves.hpp"
 #include "taut/core/deadline.hpp"
 
@@ -53,8 +55,15 @@ class DistanceTable {
   // and the queue (measured under 2 on the MovingAI maps).
   static constexpr std::size_t kOpenBytesPerCell = 5;
 
-  // A search from `goal`; nothing is expanded yet. `moves` must outlive it.
-  DistanceTable(const GridMoves& moves, CellId goal);
+  // Tile memory shared by the tables of one cache (it must outlive them).
+  struct Pools {
+    Pools();
+    ChunkPool narrow, wide;
+  };
+
+  // A search from `goal`; nothing is expanded yet. `moves` (and `pools`, if
+  // any; without, tiles come from operator new) must outlive it.
+  DistanceTable(const GridMoves& moves, CellId goal, Pools* pools = nullptr);
   DistanceTable(DistanceTable&&) noexcept;
   DistanceTable& operator=(DistanceTable&&) noexcept;
   ~DistanceTable();
@@ -103,6 +112,19 @@ class DistanceTable {
   using NarrowTile = Tile<std::uint16_t>;
   using WideTile = Tile<std::uint32_t>;
   enum class Run { Done, Expired, Widen };
+  // A chunk of tiles, returned to its pool (or deleted) with the table.
+  template <class T>
+  struct ChunkDeleter {
+    ChunkPool* pool = nullptr;
+    void operator()(T* p) const {
+      if (pool)
+        pool->release(p);
+      else
+        delete[] p;
+    }
+  };
+  template <class T>
+  using Chunk = std::unique_ptr<T[], ChunkDeleter<T>>;
   // Tile -> 1 + its place in the tiles reached (0: not reached), in 16 bits
   // where the map has few enough tiles (2 bytes per 64 cells per table).
   struct TileIndex {
@@ -140,7 +162,7 @@ class DistanceTable {
   template <class T>
   void relax(std::vector<T*>& tiles, CellId u, std::uint32_t g, std::uint32_t moves) const;
   template <class T>
-  T* tile(std::vector<T*>& tiles, std::vector<std::unique_ptr<T[]>>& chunks,
+  T* tile(std::vector<T*>& tiles, std::vector<Chunk<T>>& chunks,
           std::uint32_t index) const;
   void start(CellId target) const;
   void widen() const;
@@ -150,14 +172,15 @@ class DistanceTable {
 
   const GridMoves* moves_;
   CellId goal_;
+  Pools* pools_;
   // The search state, changed by the const lookups.
   mutable bool started_ = false, complete_ = false, wide_ = false;
   mutable int target_x_ = -1, target_y_ = -1;  // -1: no heuristic
   mutable TileIndex index_;
   mutable std::vector<NarrowTile*> narrow_;  // the tiles reached, in order
   mutable std::vector<WideTile*> wide_tiles_;
-  mutable std::vector<std::unique_ptr<NarrowTile[]>> narrow_chunks_;
-  mutable std::vector<std::unique_ptr<WideTile[]>> wide_chunks_;
+  mutable std::vector<Chunk<NarrowTile>> narrow_chunks_;
+  mutable std::vector<Chunk<WideTile>> wide_chunks_;
   mutable std::size_t chunk_used_ = 0;  // tiles used in the last chunk
   mutable std::vector<Entry> entries_;  // the queue's lists, and free ones
   mutable std::uint32_t free_entry_ = kNoEntry;

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "huge_buffer.hpp"
 #include "taut/core/grid.hpp"
 #include "taut/core/moves.hpp"
 
@@ -32,7 +33,7 @@ class GridMoves {
 
   int width() const { return width_; }
   int height() const { return height_; }
-  std::size_t size() const { return mask_.size(); }
+  std::size_t size() const { return size_; }
   int connectivity() const { return connectivity_; }
 
   int x_of(CellId c) const { return c % width_; }
@@ -53,9 +54,12 @@ class GridMoves {
   int height_ = 0;
   int connectivity_ = 8;
   std::array<int, kMoveCount> delta_{};
-  std::vector<std::uint16_t> mask_;
-  std::vector<std::uint16_t> blocked_;
-  std::vector<std::uint32_t> slot_;
+  // mask, blocked and slot by cell, in one block (huge_buffer.hpp).
+  HugeBuffer cells_;
+  std::size_t size_ = 0;
+  std::uint16_t* mask_ = nullptr;
+  std::uint16_t* blocked_ = nullptr;
+  std::uint32_t* slot_ = nullptr;
   std::size_t tiles_ = 0;
 };
 

@@ -22,8 +22,10 @@ Pibt::Pibt(const GridMoves& moves, const MoveTable& collisions, std::vector<Cell
   neighbours_.resize(n * kMaxNeighbours);
   neighbour_count_.assign(n, 0);
   ghosts_.assign(n, kNoCell);
-  occupied_now_.assign(moves.size(), -1);
-  occupied_next_.assign(moves.size(), -1);
+  occupancy_ = HugeBuffer(2 * moves.size() * sizeof(std::int32_t));
+  occupied_now_ = occupancy_.at<std::int32_t>(0);
+  occupied_next_ = occupied_now_ + moves.size();
+  std::fill(occupied_now_, occupied_now_ + 2 * moves.size(), -1);
 }
 
 void Pibt::set_table(int i, const DistanceTable* t) { tables_[i] = t; }

@@ -46,6 +46,7 @@
 
 #include "distance_table.hpp"
 #include "grid_moves.hpp"
+#include "huge_buffer.hpp"
 #include "move_table.hpp"
 #include "taut/core/plan.hpp"
 
@@ -123,7 +124,10 @@ class Pibt {
   std::vector<std::uint8_t> next_move_;
   std::vector<std::uint8_t> failed_;  // stays because every candidate failed
   std::vector<const DistanceTable*> tables_;  // lazy: may expand on a lookup
-  std::vector<std::int32_t> occupied_now_, occupied_next_;  // by cell: agent or -1
+  // By cell: the agent there now / next, or -1 (one block, huge_buffer.hpp).
+  HugeBuffer occupancy_;
+  std::int32_t* occupied_now_ = nullptr;
+  std::int32_t* occupied_next_ = nullptr;
   std::vector<Neighbour> neighbours_;                       // kMaxNeighbours per agent
   std::vector<std::uint8_t> neighbour_count_;
   std::vector<CellId> ghosts_;  // cells kept empty by clearing in this call

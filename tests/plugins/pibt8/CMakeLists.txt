@@ -6,10 +6,12 @@ file(GLOB _pibt8_sources CONFIGURE_DEPENDS ${_pibt8_dir}/*.cpp)
 taut_add_test(pibt8_test
   SOURCES
     ${_pibt8_sources}
+    ${CMAKE_CURRENT_SOURCE_DIR}/chunk_pool_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/disk_rule_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/distance_cache_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/distance_table_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/eager_tables_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/grid_moves_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/lacam_star_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/pibt8_fuzz_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/pibt8_plan_test.cpp
