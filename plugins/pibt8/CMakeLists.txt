@@ -5,9 +5,12 @@ taut_add_plugin(pibt8 SOURCES
   lacam.cpp
   lacam_star.cpp
   move_table.cpp
+  occupancy_index.cpp
   pibt.cpp
   pibt8.cpp
   priorities.cpp
+  refiner.cpp
+  space_time_astar.cpp
   swap.cpp
   LIBRARIES Threads::Threads
   INSTALL_DIR ${TAUT_PLUGIN_INSTALL_DIR})

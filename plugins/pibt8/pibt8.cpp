@@ -8,6 +8,7 @@
 #include "lacam.hpp"
 #include "move_table.hpp"
 #include "priorities.hpp"
+#include "refiner.hpp"
 #include "taut/plugin/descriptor.hpp"
 
 namespace taut::pibt8 {
@@ -31,6 +32,27 @@ double cells_expanded(std::vector<const DistanceTable*> tables) {
 }
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+// Runs the refiner on a solved plan and reports it.
+void refine_plan(const GridMoves& moves, const MoveTable& collisions,
+                 const std::vector<CellId>& goals, const std::vector<const DistanceTable*>& tables,
+                 const RefineOptions& options, const Deadline& until,
+                 std::vector<Configuration>& configs, Stats& stats) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const PlanMeasures before = measure_plan(moves, goals, configs);
+  const RefineResult r = Refiner(moves, collisions, goals, tables, options).refine(configs, until);
+  const PlanMeasures after = measure_plan(moves, goals, configs);
+  stats["refine_ms"] = ms_since(t0);
+  stats["refine_iterations"] = double(r.iterations);
+  stats["refine_accepted"] = double(r.accepted);
+  stats["refine_improved"] = double(r.improved);
+  stats["refine_expansions"] = double(r.expansions);
+  stats["refine_cost_before"] = double(before.cost);
+  stats["refine_cost_after"] = double(after.cost);
+  stats["first_sum_of_costs"] = double(before.sum_of_costs);
+  stats["first_length"] = before.length;
+  stats["raw_sum_of_costs"] = double(after.sum_of_costs);
+  stats["raw_length"] = after.length;
 }
 Status deadline_status(const Deadline& d, const std::string& what) {
   return Status::error(d.cancelled() ? Code::Cancelled : Code::Timeout, "deadline passed " + what);
@@ -73,6 +95,17 @@ Status Pibt8Generator::configure(const Params& params) {
     params.fail("anytime", "needs search = \"lacam\" (LaCAM* improves LaCAM's solution)");
   if (!(options_.anytime_seconds >= 0.0))
     params.fail("anytime_seconds", "must be >= 0 (0: until the time limit or max_nodes)");
+  options_.refine = params.get_bool("refine", options_.refine);
+  if (options_.refine && options_.search != Search::Lacam)
+    params.fail("refine", "needs search = \"lacam\" (the refiner improves LaCAM's solution)");
+  const std::int64_t group = params.get_int("refine_group", options_.refine_group);
+  if (group < 1 || group > 1000000) params.fail("refine_group", "must be in 1 .. 1000000");
+  options_.refine_group = int(group);
+  options_.refine_iterations = params.get_int("refine_iterations", options_.refine_iterations);
+  if (options_.refine_iterations < 0)
+    params.fail("refine_iterations", "must be >= 0 (0: until anytime_seconds or the time limit)");
+  options_.refine_expansions = params.get_int("refine_expansions", options_.refine_expansions);
+  if (options_.refine_expansions < 1) params.fail("refine_expansions", "must be >= 1");
   options_.clearing = params.get_bool("clearing", options_.clearing);
   options_.waiting = params.get_bool("waiting", options_.waiting);
   options_.swap = params.get_bool("swap", options_.swap);
@@ -198,10 +231,15 @@ Status Pibt8Generator::plan(const Problem& problem, int connectivity, std::int64
                        std::size_t(options_.search_mb * 1048576.0)};
     limits.anytime = options_.anytime;
     limits.max_pibt_calls = max_calls;
+    Deadline improve_until = Deadline::never();
     if (options_.anytime_seconds > 0.0)
-      limits.improve_until = Deadline(
-          t_begin + std::chrono::duration_cast<Deadline::Clock::duration>(
-                        std::chrono::duration<double>(options_.anytime_seconds)));
+      improve_until = Deadline(t_begin + std::chrono::duration_cast<Deadline::Clock::duration>(
+                                             std::chrono::duration<double>(options_.anytime_seconds)),
+                               deadline.cancel_flag());
+    // With the refiner, LaCAM* stops at its first solution and the refiner
+    // has the rest of the budget.
+    limits.improve_until =
+        options_.refine ? Deadline(Deadline::Clock::time_point::min()) : improve_until;
     status = lacam.search(query.starts, limits, deadline, result);
     capped = max_calls > 0 && result.out_of_budget && !result.solved &&
              result.pibt_calls >= max_calls;
@@ -226,6 +264,14 @@ Status Pibt8Generator::plan(const Problem& problem, int connectivity, std::int64
       stats["improvements"] = double(result.improvements);
       stats["lacam_rewirings"] = double(result.rewirings);
       stats["lacam_optimal"] = result.exhausted ? 1.0 : 0.0;
+    }
+    if (options_.refine && result.solved && status.ok()) {
+      if (!options_.anytime) stats["first_solution_ms"] = ms_since(t0);
+      const Deadline& until =
+          improve_until.time_point() < deadline.time_point() ? improve_until : deadline;
+      RefineOptions ro{options_.refine_group, options_.refine_iterations,
+                       options_.refine_expansions, seed};
+      refine_plan(cache_.moves(), collisions, query.goals, tables, ro, until, out.configs, stats);
     }
   } else {
     // Plain PIBT, one configuration per step: exactly `horizon` steps in a

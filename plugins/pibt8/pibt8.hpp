@@ -27,6 +27,13 @@ struct Pibt8Options {
   // max_nodes or search_mb).
   bool anytime = false;
   double anytime_seconds = 5.0;
+  // Refiner (refiner.hpp): after LaCAM's first solution, large neighbourhood
+  // search until anytime_seconds (LaCAM* then stops at its first solution),
+  // the deadline or refine_iterations groups.
+  bool refine = false;
+  int refine_group = 30;                 // agents replanned together, at most
+  std::int64_t refine_iterations = 0;    // groups tried (0: until the budget)
+  std::int64_t refine_expansions = 20000;  // per single-agent search
   std::int64_t seed = 0;
   double table_cache_mb = 4096.0;  // every table, this query's included
   int table_threads = 0;          // threads building distance tables (0: one per core)

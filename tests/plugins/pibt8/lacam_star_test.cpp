@@ -25,32 +25,6 @@ using taut::Configuration;
 using taut::pibt8::Pibt8Generator;
 using taut::pibt8::Pibt8Options;
 
-// The objective LaCAM* minimises, from the plan alone: agents resting at
-// their goal cost nothing, others 29 per orthogonal move or wait, 41 per
-// diagonal.
-std::int64_t plan_cost(const taut::Grid& g, const taut::Query& q, const taut::DiscretePlan& p) {
-  std::int64_t cost = 0;
-  for (int k = 1; k <= p.steps(); ++k)
-    for (std::size_t i = 0; i < q.size(); ++i) {
-      const CellId a = p.configs[k - 1][i], b = p.configs[k][i];
-      if (a == q.goals[i] && b == q.goals[i]) continue;
-      const bool diagonal = g.x_of(a) != g.x_of(b) && g.y_of(a) != g.y_of(b);
-      cost += diagonal ? 41 : 29;
-    }
-  return cost;
-}
-
-// Sum over agents of the step of their last arrival at the goal.
-std::int64_t plan_sum_of_costs(const taut::Query& q, const taut::DiscretePlan& p) {
-  std::int64_t soc = 0;
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    int t = p.steps();
-    while (t > 0 && p.configs[t - 1][i] == q.goals[i]) --t;
-    soc += t;
-  }
-  return soc;
-}
-
 // Dijkstra over joint configurations: every combination of legal moves with
 // distinct targets whose every pair is disk-safe (MoveTable at 2r).
 std::int64_t brute_force_optimum(const taut::Grid& g, const taut::Query& q) {

@@ -3,6 +3,7 @@
 // full check of a raw plan (legal moves, goals, validator).
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,33 @@ inline taut::ValidationReport validate_plan(const taut::Grid& g, const taut::Que
   std::vector<double> radii;
   for (const auto& a : q.agents) radii.push_back(a.radius);
   return taut::validate(g, taut::to_trajectories(g, plan), radii);
+}
+
+// The objective LaCAM* minimises, from the plan alone: agents resting at
+// their goal cost nothing, others 29 per orthogonal move or wait, 41 per
+// diagonal.
+inline std::int64_t plan_cost(const taut::Grid& g, const taut::Query& q,
+                              const taut::DiscretePlan& p) {
+  std::int64_t cost = 0;
+  for (int k = 1; k <= p.steps(); ++k)
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const taut::CellId a = p.configs[k - 1][i], b = p.configs[k][i];
+      if (a == q.goals[i] && b == q.goals[i]) continue;
+      const bool diagonal = g.x_of(a) != g.x_of(b) && g.y_of(a) != g.y_of(b);
+      cost += diagonal ? 41 : 29;
+    }
+  return cost;
+}
+
+// Sum over agents of the step of their last arrival at the goal.
+inline std::int64_t plan_sum_of_costs(const taut::Query& q, const taut::DiscretePlan& p) {
+  std::int64_t soc = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    int t = p.steps();
+    while (t > 0 && p.configs[t - 1][i] == q.goals[i]) --t;
+    soc += t;
+  }
+  return soc;
 }
 
 struct MoveCounts {
