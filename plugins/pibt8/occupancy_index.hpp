@@ -7,6 +7,9 @@
 // t + 1 (so its move); resting agents are a per-cell table of (agent, a).
 // A neighbour query reads the 5 x 5 cells around a cell at one time: every
 // agent that can collide with a one-step move from there (move_table.hpp).
+// Most of those cells are empty, so a bit per (t, cell) (rows of the map in
+// order: five words per query) says which to look up, and a bit per cell
+// which cells are the goals of agents in the index.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -42,7 +45,16 @@ class OccupancyIndex {
   std::int64_t horizon() const;
 
  private:
+  // The bits of cells x - 2 .. x + 2 of row y (bit k: x - 2 + k), of the
+  // bitmap starting at `words`.
+  std::uint32_t row_bits(const std::vector<std::uint64_t>& bits, std::size_t first_word, int x,
+                         int y) const;
+  void set_bit(std::int64_t t, CellId c, bool on);
+
   const GridMoves& moves_;
+  std::size_t words_per_step_;
+  std::vector<std::uint64_t> held_;       // bit (t, cell): in `moving_`
+  std::vector<std::uint64_t> goal_bits_;  // bit cell: resting_[cell] >= 0
   CellTimeMap moving_;                   // (t, cell) -> agent << 32 | cell at t + 1
   std::vector<std::int32_t> resting_;    // by cell: the agent whose goal it is, or -1
   std::vector<std::int64_t> arrival_;    // by agent: arrival, -1 if not in the index

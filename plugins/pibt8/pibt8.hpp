@@ -31,9 +31,9 @@ struct Pibt8Options {
   // search until anytime_seconds (LaCAM* then stops at its first solution),
   // the deadline or refine_iterations groups.
   bool refine = false;
-  int refine_group = 30;                 // agents replanned together, at most
+  int refine_group = 4;                  // agents replanned together, at most
   std::int64_t refine_iterations = 0;    // groups tried (0: until the budget)
-  std::int64_t refine_expansions = 20000;  // per single-agent search
+  std::int64_t refine_expansions = 5000;  // per single-agent search
   std::int64_t seed = 0;
   double table_cache_mb = 4096.0;  // every table, this query's included
   int table_threads = 0;          // threads building distance tables (0: one per core)

@@ -111,13 +111,23 @@ RefineResult Refiner::refine(std::vector<Configuration>& configs, const Deadline
           }
       }
     } else {
-      // Random: the next piece of a seeded shuffle of all agents.
-      for (std::size_t k = 0; k < size; ++k) {
+      // Random: the next piece of a seeded shuffle of the agents with a
+      // delay (an agent at its distance cannot get cheaper; it still moves
+      // when it is near a delayed agent's path, above).
+      for (std::size_t k = 0, looked = 0; k < size && looked < n; ++looked) {
         if (next >= n) {
           for (std::size_t m = n - 1; m > 0; --m) std::swap(order[m], order[below(rng, m + 1)]);
           next = 0;
         }
-        group.push_back(order[next++]);
+        const std::int32_t a = order[next++];
+        if (cost[a] > lower[a]) {
+          group.push_back(a);
+          ++k;
+        }
+      }
+      if (group.empty()) {  // every agent at its distance: optimal
+        --result.iterations;
+        break;
       }
       std::sort(group.begin(), group.end());
       group.erase(std::unique(group.begin(), group.end()), group.end());

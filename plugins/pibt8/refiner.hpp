@@ -32,9 +32,9 @@
 namespace taut::pibt8 {
 
 struct RefineOptions {
-  int max_group = 30;                // agents replanned together, at most
+  int max_group = 4;                 // agents replanned together, at most
   std::int64_t max_iterations = 0;   // groups tried in all (0: until the deadline)
-  std::int64_t max_expansions = 20000;  // per single-agent search
+  std::int64_t max_expansions = 5000;  // per single-agent search
   std::uint64_t seed = 0;
   bool record_costs = false;  // keep the plan's cost after every group (tests)
 };

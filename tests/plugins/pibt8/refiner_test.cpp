@@ -74,7 +74,9 @@ void expect_refined(const taut::Grid& grid, const taut::Query& q, int connectivi
   EXPECT_LT(after, before) << "the refiner found nothing: the instance no longer tests it";
   EXPECT_EQ(r.stats.at("refine_cost_before"), before);
   EXPECT_EQ(r.stats.at("refine_cost_after"), after);
-  EXPECT_EQ(r.stats.at("refine_iterations"), 100);
+  // The budget, or fewer once every agent is at its distance (then optimal).
+  EXPECT_GE(r.stats.at("refine_iterations"), 1);
+  EXPECT_LE(r.stats.at("refine_iterations"), 100);
   EXPECT_GE(r.stats.at("refine_accepted"), r.stats.at("refine_improved"));
   EXPECT_GE(r.stats.at("refine_improved"), 1);
   EXPECT_EQ(r.stats.at("raw_sum_of_costs"), plan_sum_of_costs(q, r.refined));
