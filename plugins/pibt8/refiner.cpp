@@ -75,6 +75,8 @@ RefineResult Refiner::refine(std::vector<Configuration>& configs, const Deadline
     index.insert(int(i), paths[i]);
   }
   result.cost_after = result.cost_before;
+  std::int64_t lower_total = 0;
+  for (const std::int64_t l : lower) lower_total += l;
   SpaceTimeAstar astar(moves_, collisions_);
   std::uint64_t rng = options_.seed ^ 0xA0761D6478BD642Full;
   std::vector<std::int32_t> order(n), group, marks(n, 0);
@@ -87,6 +89,7 @@ RefineResult Refiner::refine(std::vector<Configuration>& configs, const Deadline
 
   while (!deadline.expired() &&
          (options_.max_iterations == 0 || result.iterations < options_.max_iterations)) {
+    if (result.cost_after == lower_total) break;  // every agent at its distance: optimal
     ++result.iterations;
     const std::size_t size = 1 + below(rng, max_group);
     group.clear();
@@ -111,23 +114,14 @@ RefineResult Refiner::refine(std::vector<Configuration>& configs, const Deadline
           }
       }
     } else {
-      // Random: the next piece of a seeded shuffle of the agents with a
-      // delay (an agent at its distance cannot get cheaper; it still moves
-      // when it is near a delayed agent's path, above).
-      for (std::size_t k = 0, looked = 0; k < size && looked < n; ++looked) {
+      // Random: the next piece of a seeded shuffle of all agents (those at
+      // their distance too: moving aside at no cost can free a delayed one).
+      for (std::size_t k = 0; k < size; ++k) {
         if (next >= n) {
           for (std::size_t m = n - 1; m > 0; --m) std::swap(order[m], order[below(rng, m + 1)]);
           next = 0;
         }
-        const std::int32_t a = order[next++];
-        if (cost[a] > lower[a]) {
-          group.push_back(a);
-          ++k;
-        }
-      }
-      if (group.empty()) {  // every agent at its distance: optimal
-        --result.iterations;
-        break;
+        group.push_back(order[next++]);
       }
       std::sort(group.begin(), group.end());
       group.erase(std::unique(group.begin(), group.end()), group.end());

@@ -13,7 +13,8 @@
 // pieces of a random size in [1, max_group] (lacam3's scheme) and, every
 // other group, from the agents near the most delayed agent of a random
 // sample along its path ("agent-based" neighbourhoods, MAPF-LNS), which
-// is where the first plan's detours are.
+// is where the first plan's detours are. It stops early when every agent
+// is at its distance (the plan is then optimal for this cost).
 //
 // The cost is LaCAM*'s (lacam.hpp), so it never increases; every replanned
 // move passes the same disk-safe move table as PIBT against the others'
