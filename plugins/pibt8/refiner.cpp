@@ -144,8 +144,13 @@ RefineResult Refiner::refine(std::vector<Configuration>& configs, const Deadline
       std::int64_t c = 0;
       if (!astar.plan(paths[a].front(), goals_[a], *tables_[a], index,
                       old_cost - new_cost - rest_lower, options_.max_expansions, deadline,
-                      fresh[planned], c))
-        break;
+                      fresh[planned], c)) {
+        // No cheaper path found: keep the old one if it still fits among
+        // the group's agents replanned so far (checked by the same rule;
+        // the first agent's always does).
+        if (deadline.expired() || (planned > 0 && !astar.fits(paths[a], index))) break;
+        fresh[planned] = paths[a];
+      }
       trim(fresh[planned], goals_[a]);
       new_cost += path_cost(moves_, goals_[a], fresh[planned]);  // <= c (see plan())
       index.insert(a, fresh[planned]);

@@ -7,9 +7,10 @@
 //
 // Repeatedly take a group of agents out of the plan, replan them one by one
 // with a space-time A* (space_time_astar.hpp) against everyone else's fixed
-// path (the group's replanned agents included, in order), and keep the new
-// paths if their total cost is no higher than the old ones', else put the
-// old ones back. Groups come from a seeded shuffle of all agents cut into
+// path (the group's replanned agents included, in order; an agent whose
+// search finds nothing cheaper keeps its old path if that still fits), and
+// keep the new paths if their total cost is no higher than the old ones',
+// else put the old ones back. Groups come from a seeded shuffle of all agents cut into
 // pieces of a random size in [1, max_group] (lacam3's scheme) and, every
 // other group, from the agents near the most delayed agent of a random
 // sample along its path ("agent-based" neighbourhoods, MAPF-LNS), which

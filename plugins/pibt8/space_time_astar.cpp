@@ -30,6 +30,17 @@ std::int64_t SpaceTimeAstar::earliest_rest(CellId goal, const OccupancyIndex& in
   return 0;
 }
 
+bool SpaceTimeAstar::fits(const std::vector<CellId>& path, const OccupancyIndex& index) const {
+  OccupancyIndex::Near near[OccupancyIndex::kMaxNear];
+  for (std::size_t t = 0; t + 1 < path.size(); ++t) {
+    const int n = index.near(path[t], std::int64_t(t), near);
+    const int m = move_index(moves_.x_of(path[t + 1]) - moves_.x_of(path[t]),
+                             moves_.y_of(path[t + 1]) - moves_.y_of(path[t]));
+    if (!safe(near, n, collisions_, m)) return false;
+  }
+  return earliest_rest(path.back(), index) <= std::int64_t(path.size()) - 1;
+}
+
 bool SpaceTimeAstar::plan(CellId start, CellId goal, const DistanceTable& table,
                           const OccupancyIndex& index, std::int64_t cost_bound,
                           std::int64_t max_expansions, const Deadline& deadline,

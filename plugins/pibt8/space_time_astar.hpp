@@ -45,6 +45,9 @@ class SpaceTimeAstar {
             std::int64_t cost_bound, std::int64_t max_expansions, const Deadline& deadline,
             std::vector<CellId>& path, std::int64_t& cost);
 
+  // Is `path` (from t = 0, ending at its goal and resting there) safe
+  // against the index, by the same rule as plan()'s moves?
+  bool fits(const std::vector<CellId>& path, const OccupancyIndex& index) const;
   // The first t from which a disk resting at `goal` collides with no agent
   // of the index.
   std::int64_t earliest_rest(CellId goal, const OccupancyIndex& index) const;

@@ -223,8 +223,12 @@ TEST(SpaceTimeAstar, RefusesADiagonalCrossingANeighboursDiagonal) {
   EXPECT_NE(path, cut) << "took the diagonal through the neighbour's diagonal";
   EXPECT_GT(cost, 41);
   EXPECT_GE(closest(s.grid, path, b), 0.7 - 1e-6);
+  // A kept path is checked by the same rule.
+  EXPECT_FALSE(astar.fits(cut, s.index));
+  EXPECT_TRUE(astar.fits(path, s.index));
   // The same search with B gone takes the diagonal: the refusal is B's.
   s.index.erase(1, b);
+  EXPECT_TRUE(astar.fits(cut, s.index));
   ASSERT_TRUE(astar.plan(s.at(0, 0), s.at(1, 1), table, s.index, 1000, 1000,
                          taut::Deadline::never(), path, cost));
   EXPECT_EQ(path, cut);
