@@ -2,6 +2,7 @@ taut_add_plugin(pibt8 SOURCES
   distance_cache.cpp
   distance_table.cpp
   grid_moves.cpp
+  guidance.cpp
   lacam.cpp
   lacam_star.cpp
   move_table.cpp

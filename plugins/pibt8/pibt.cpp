@@ -123,7 +123,9 @@ bool Pibt::plan(int i, int waiter) {
   std::uint64_t r = splitmix64(rng_);
   for (std::uint32_t mask = moves_.mask(u); mask != 0; mask &= mask - 1) {
     const int m = __builtin_ctz(mask);
-    const std::uint64_t key = (std::uint64_t(distance(i, moves_.target(u, m))) << 12) |
+    const CellId v = moves_.target(u, m);
+    const std::uint32_t d = guidance_ ? guidance_->h(i, v, *tables_[i]) : distance(i, v);
+    const std::uint64_t key = (std::uint64_t(d) << 12) |
                               ((r & 0x7F) << 4) | std::uint64_t(m);
     r >>= 7;
     int k = count++;

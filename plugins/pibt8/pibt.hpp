@@ -18,7 +18,8 @@
 // of the table's radius.
 //
 // Candidates (the legal moves and the stay) are ordered by their distance to
-// the goal, ties broken by a seeded random order.
+// the goal, or by the guide paths' heuristic (guidance.hpp), ties broken by a
+// seeded random order.
 //
 // Two extensions for large disks. A disk that follows its pushed neighbour
 // into the cell that neighbour leaves sideways passes within 0.707 of it, so
@@ -46,6 +47,7 @@
 
 #include "distance_table.hpp"
 #include "grid_moves.hpp"
+#include "guidance.hpp"
 #include "move_table.hpp"
 #include "taut/core/plan.hpp"
 
@@ -82,6 +84,9 @@ class Pibt {
   std::uint32_t distance_to_goal(int i, CellId c) const { return distance(i, c); }
   // Agent i's candidates are ranked by `table` from now on.
   void set_table(int i, const DistanceTable* table);
+  // Candidates are ranked by the guide paths' heuristic (guidance.hpp) from
+  // now on; nullptr: by the distance tables. Must outlive the object.
+  void set_guidance(const Guidance* guidance) { guidance_ = guidance; }
 
  private:
   struct Neighbour {
@@ -123,6 +128,7 @@ class Pibt {
   std::vector<std::uint8_t> next_move_;
   std::vector<std::uint8_t> failed_;  // stays because every candidate failed
   std::vector<const DistanceTable*> tables_;  // lazy: may expand on a lookup
+  const Guidance* guidance_ = nullptr;
   std::vector<std::int32_t> occupied_now_, occupied_next_;  // by cell: agent or -1
   std::vector<Neighbour> neighbours_;                       // kMaxNeighbours per agent
   std::vector<std::uint8_t> neighbour_count_;

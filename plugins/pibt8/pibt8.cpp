@@ -78,6 +78,22 @@ Status Pibt8Generator::configure(const Params& params) {
   options_.swap = params.get_bool("swap", options_.swap);
   options_.fallback_steps = params.get_int("fallback_steps", options_.fallback_steps);
   if (options_.fallback_steps < 0) params.fail("fallback_steps", "must be >= 0 (0: no fallback)");
+  options_.guidance = params.get_bool("guidance", options_.guidance);
+  options_.guide.contraflow = params.get_double("guidance_contraflow", options_.guide.contraflow);
+  if (!(options_.guide.contraflow >= 0.0)) params.fail("guidance_contraflow", "must be >= 0");
+  options_.guide.vertex = params.get_double("guidance_vertex", options_.guide.vertex);
+  if (!(options_.guide.vertex >= 0.0)) params.fail("guidance_vertex", "must be >= 0");
+  const std::int64_t refresh = params.get_int("guidance_refresh", options_.guide.refresh);
+  if (refresh < 0) params.fail("guidance_refresh", "must be >= 0, not " + std::to_string(refresh));
+  options_.guide.refresh = int(std::min<std::int64_t>(refresh, 1 << 30));
+  options_.guide.expansions = params.get_int("guidance_expansions", options_.guide.expansions);
+  if (options_.guide.expansions < 0) params.fail("guidance_expansions", "must be >= 0 (0: no cap)");
+  options_.guide.weight = params.get_double("guidance_weight", options_.guide.weight);
+  if (!(options_.guide.weight >= 1.0 && options_.guide.weight <= 10.0))
+    params.fail("guidance_weight", "must be in [1, 10]");
+  options_.guide.cap = params.get_double("guidance_cap", options_.guide.cap);
+  if (!(options_.guide.cap >= 0.0 && options_.guide.cap <= 1e6))
+    params.fail("guidance_cap", "must be in [0, 1e6]");
   return Status::success();
 }
 
@@ -237,6 +253,18 @@ Status Pibt8Generator::plan(const Problem& problem, int connectivity, std::int64
         if (query.starts[i] != query.goals[i]) values[i] += float(query.waited[i]);
     std::vector<std::int32_t> order;
     Configuration next;
+    if (options_.guidance && query.horizon > 0) {
+      const auto tg = std::chrono::steady_clock::now();
+      guidance_.attach(cache_.moves(), query.size(), options_.guide);
+      guidance_.advance(query.starts.data());
+      const GuidanceStats gs = guidance_.update(query.starts.data(), query.goals, tables);
+      pibt.set_guidance(&guidance_);
+      stats["guide_paths"] = double(gs.paths);
+      stats["guide_expansions"] = double(gs.expansions);
+      stats["guide_fallbacks"] = double(gs.fallbacks);
+      stats["guide_deferred"] = double(gs.deferred);
+      stats["guide_ms"] = ms_since(tg);
+    }
     for (std::int64_t step = 0; step < limit; ++step) {
       if (query.horizon == 0 && out.configs.back() == query.goals) break;
       if (deadline.expired()) {
@@ -247,6 +275,7 @@ Status Pibt8Generator::plan(const Problem& problem, int connectivity, std::int64
       if (!pibt.next(out.configs.back(), order, {}, next))
         return Status::error(Code::InternalError, "pibt8: an unconstrained step failed");
       priorities.advance(values, next);
+      if (options_.guidance && query.horizon > 0) guidance_.advance(next.data());
       out.configs.push_back(next);
     }
     stats["pibt_calls"] = double(out.steps());

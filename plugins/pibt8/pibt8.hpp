@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "distance_cache.hpp"
+#include "guidance.hpp"
 #include "pibt.hpp"
 #include "taut/plugin/configuration_generator.hpp"
 
@@ -40,6 +41,10 @@ struct Pibt8Options {
   // steps of PIBT (calls x agents) starts again with 4-connected moves
   // (README.md, "Fallback"); 0: never.
   std::int64_t fallback_steps = 4000000;
+  // Traffic-aware guide paths (guidance.hpp) rank the candidates of
+  // windowed queries (horizon > 0); one-shot queries ignore it.
+  bool guidance = false;
+  GuidanceOptions guide;
   // Only for tests: false drops the disk-safe rule (vertex and swap checks
   // only), which is not collision-free for disks. Not a parameter.
   bool disk_rule = true;
@@ -59,6 +64,7 @@ class Pibt8Generator : public ConfigurationGenerator {
   // distance is `longest_distance` cells (when query.horizon is 0).
   std::int64_t step_cap(const Grid& grid, double longest_distance) const;
   const DistanceCache& cache() const { return cache_; }
+  const Guidance& guidance() const { return guidance_; }
 
  private:
   // Agent i's table in tables[i]; `longest` is the largest start-to-goal
@@ -72,6 +78,7 @@ class Pibt8Generator : public ConfigurationGenerator {
 
   Pibt8Options options_;
   DistanceCache cache_;
+  Guidance guidance_;  // kept across windows, like the tables
 };
 
 }  // namespace taut::pibt8

@@ -10,6 +10,7 @@ taut_add_test(pibt8_test
     ${CMAKE_CURRENT_SOURCE_DIR}/distance_cache_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/distance_table_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/eager_tables_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/guidance_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/lacam_star_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/pibt8_fuzz_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/pibt8_plan_test.cpp
