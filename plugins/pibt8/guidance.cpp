@@ -51,12 +51,18 @@ std::uint32_t Guidance::step_distance(CellId a, CellId b) const {
   return std::uint32_t(lo) * kDiagonalCost + std::uint32_t(hi - lo) * kOrthogonalCost;
 }
 
-std::uint32_t Guidance::path_value(const Guide& g, CellId c) const {
+std::uint32_t Guidance::path_value(const Guide& g, CellId c, const DistanceTable& table) const {
   const int n = int(g.cells.size());
   const int lo = std::max(0, int(g.cursor) - kBehind), hi = std::min(n - 1, int(g.cursor) + kAhead);
-  std::uint32_t best = kNone;
-  for (int j = lo; j <= hi; ++j) best = std::min(best, step_distance(c, g.cells[j]) + g.rem[j]);
-  return best;
+  for (int j = hi; j >= lo; --j)  // rem falls along the path: the furthest copy is the best
+    if (g.cells[j] == c) return g.rem[j];
+  // Off the path: its exact distance to the goal, shifted by how much longer
+  // the path is than the shortest one from the agent's path cell, plus a
+  // step for leaving the path.
+  const CellId at = g.cells[g.cursor];
+  const std::uint32_t d = table.at(c), shortest = table.at(at);
+  if (d == DistanceTable::kUnreachable || shortest == DistanceTable::kUnreachable) return d;
+  return d + (g.rem[g.cursor] - std::min(g.rem[g.cursor], shortest)) + kOrthogonalCost;
 }
 
 void Guidance::advance(const CellId* at) {

@@ -12,11 +12,12 @@
 // consistent: traffic only adds cost). A path whose search exceeds its
 // expansion budget is the plain shortest path (descent on the table).
 //
-// PIBT then ranks an agent's candidate cells by h(c) = min over the path
-// cells p_j near the agent's position on it of d(c, p_j) + rem(j), the
-// obstacle-free octile (or Manhattan) distance to the path plus the path's
-// remaining length (the paper's distance to the path plus remaining path
-// length, evaluated only around the agent, where PIBT asks). An agent more
+// PIBT then ranks an agent's candidate cells by h(c) = rem(j), the path's
+// remaining length, for a path cell c = p_j near the agent's position on
+// it, else by c's exact distance to the goal plus the detour the path takes
+// from the agent's path cell plus one step for leaving the path (the
+// paper's distance to the path plus remaining length, where PIBT asks for
+// it, exact across obstacles). An agent more
 // than one cell away from its path falls back to its distance table and gets
 // a new guide path at a next window, as does an agent whose goal changed;
 // `refresh` more agents (round robin) are re-guided every window so the
@@ -75,7 +76,7 @@ class Guidance {
   std::uint32_t h(int i, CellId c, const DistanceTable& table) const {
     const Guide& g = guides_[i];
     if (!g.near || !g.current) return table.at(c);
-    return path_value(g, c);
+    return path_value(g, c, table);
   }
 
   // Agent i's guide path (start ... goal), for tests.
@@ -95,7 +96,7 @@ class Guidance {
     bool current = false;     // the path leads to the agent's goal
   };
 
-  std::uint32_t path_value(const Guide& g, CellId c) const;
+  std::uint32_t path_value(const Guide& g, CellId c, const DistanceTable& table) const;
   std::uint32_t step_distance(CellId a, CellId b) const;  // obstacle-free, table units
   void add_flow(const Guide& g, std::uint32_t from, int sign);
   void search(CellId start, CellId goal, const DistanceTable& table, Guide& g,
