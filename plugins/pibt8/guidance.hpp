@@ -25,8 +25,8 @@
 // budget, so a window's cost is bounded whatever the jams. Only the candidate order changes, never the move
 // rule, so plans stay disk-safe. Everything is in agent order: deterministic.
 //
-// Memory: one path (8 bytes per cell) per agent, 16 bytes per grid cell of
-// flow counts and 10 bytes per grid cell of search scratch.
+// Memory: one path (8 bytes per cell) per agent, 18 bytes per grid cell of
+// traffic counts and 9 bytes per grid cell of search scratch.
 #include <array>
 #include <cstdint>
 #include <vector>
