@@ -4,6 +4,7 @@ taut_add_plugin(pibt8 SOURCES
   distance_table.cpp
   huge_buffer.cpp
   grid_moves.cpp
+  guidance.cpp
   lacam.cpp
   lacam_star.cpp
   move_table.cpp

@@ -18,7 +18,8 @@
 // of the table's radius.
 //
 // Candidates (the legal moves and the stay) are ordered by their distance to
-// the goal, ties broken by a seeded random order.
+// the goal, or by the guide paths' heuristic (guidance.hpp), ties broken by a
+// seeded random order.
 //
 // Two extensions for large disks. A disk that follows its pushed neighbour
 // into the cell that neighbour leaves sideways passes within 0.707 of it, so
@@ -46,6 +47,7 @@
 
 #include "distance_table.hpp"
 #include "grid_moves.hpp"
+#include "guidance.hpp"
 #include "huge_buffer.hpp"
 #include "move_table.hpp"
 #include "taut/core/plan.hpp"
@@ -83,6 +85,9 @@ class Pibt {
   std::uint32_t distance_to_goal(int i, CellId c) const { return distance(i, c); }
   // Agent i's candidates are ranked by `table` from now on.
   void set_table(int i, const DistanceTable* table);
+  // Candidates are ranked by the guide paths' heuristic (guidance.hpp) from
+  // now on; nullptr: by the distance tables. Must outlive the object.
+  void set_guidance(const Guidance* guidance) { guidance_ = guidance; }
 
  private:
   struct Neighbour {
@@ -124,6 +129,7 @@ class Pibt {
   std::vector<std::uint8_t> next_move_;
   std::vector<std::uint8_t> failed_;  // stays because every candidate failed
   std::vector<const DistanceTable*> tables_;  // lazy: may expand on a lookup
+  const Guidance* guidance_ = nullptr;
   // By cell: the agent there now / next, or -1 (one block, huge_buffer.hpp).
   HugeBuffer occupancy_;
   std::int32_t* occupied_now_ = nullptr;
