@@ -11,6 +11,8 @@ namespace {
 constexpr int kBucketCells = 4;
 constexpr double kWindow = 2.0;
 constexpr double kBoundary = 1e-7;  // well inside one window, well above rounding
+constexpr double kBoxSlack = 1e-6;  // a window's box covers a little more than the window
+constexpr double kMaxBoxes = 1 << 21;  // 32 MB of window boxes at most
 
 Vec2 lerp(const Waypoint& a, const Waypoint& b, double t) {
   return a.pos() + ((t - a.t) / (b.t - a.t)) * (b.pos() - a.pos());
@@ -27,14 +29,14 @@ bool comes_closer(const RelativeMotion& m, double R) {
   return (m.w0 + tau * m.v).squaredNorm() < R2;
 }
 
-// True iff `other` stays farther than R from the box [lo, hi] over [from, to]
-// (its positions then lie in the box of its waypoints inside and its two ends).
-bool apart(const Trajectory& other, const Vec2& lo, const Vec2& hi, double R, double from, double to) {
+// The box of `other`'s positions over [from, to]: its waypoints inside and
+// its two ends (it rests at its first and last waypoint outside its span).
+void position_box(const Trajectory& other, double from, double to, Vec2& olo, Vec2& ohi) {
   const std::vector<Waypoint>& w = other.waypoints;
   auto later = [](double v, const Waypoint& p) { return v < p.t; };
   std::size_t k = std::upper_bound(w.begin(), w.end(), from, later) - w.begin();
-  Vec2 olo = k == 0 ? w.front().pos() : k == w.size() ? w.back().pos() : lerp(w[k - 1], w[k], from);
-  Vec2 ohi = olo;
+  olo = k == 0 ? w.front().pos() : k == w.size() ? w.back().pos() : lerp(w[k - 1], w[k], from);
+  ohi = olo;
   for (; k < w.size() && w[k].t <= to; ++k) {
     olo = olo.cwiseMin(w[k].pos());
     ohi = ohi.cwiseMax(w[k].pos());
@@ -44,9 +46,20 @@ bool apart(const Trajectory& other, const Vec2& lo, const Vec2& hi, double R, do
     olo = olo.cwiseMin(e);
     ohi = ohi.cwiseMax(e);
   }
+}
+
+// True iff the boxes [lo, hi] and [olo, ohi] are farther apart than R.
+bool boxes_apart(const Vec2& lo, const Vec2& hi, const Vec2& olo, const Vec2& ohi, double R) {
   const double gx = std::max({lo.x() - ohi.x(), olo.x() - hi.x(), 0.0});
   const double gy = std::max({lo.y() - ohi.y(), olo.y() - hi.y(), 0.0});
   return gx * gx + gy * gy > R * R;
+}
+
+// True iff `other` stays farther than R from the box [lo, hi] over [from, to].
+bool apart(const Trajectory& other, const Vec2& lo, const Vec2& hi, double R, double from, double to) {
+  Vec2 olo, ohi;
+  position_box(other, from, to, olo, ohi);
+  return boxes_apart(lo, hi, olo, ohi, R);
 }
 
 }  // namespace
@@ -96,8 +109,50 @@ bool stretch_clear(const std::vector<Waypoint>& stretch, const Trajectory& other
 
 NeighbourCheck::NeighbourCheck(const Grid& grid, const std::vector<Trajectory>& trajectories,
                                const std::vector<double>& radii, double t0)
-    : trajectories_(trajectories), radii_(radii), index_(grid, trajectories, t0, kBucketCells, kWindow) {
+    : trajectories_(trajectories), radii_(radii), index_(grid, trajectories, t0, kBucketCells, kWindow),
+      seen_(trajectories.size(), 0) {
   for (double r : radii) max_radius_ = std::max(max_radius_, r);
+  double end = t0;
+  for (const Trajectory& t : trajectories)
+    if (!t.empty()) end = std::max(end, t.end_time());
+  const double agents = std::max<double>(1.0, static_cast<double>(trajectories.size()));
+  windows_ = static_cast<std::int32_t>(std::min(std::floor((end - t0) / kWindow) + 1.0, std::floor(kMaxBoxes / agents)));
+  boxes_.resize(trajectories.size() * static_cast<std::size_t>(windows_));
+  for (int a = 0; a < static_cast<int>(trajectories.size()); ++a) refresh_boxes(a, t0, end);
+}
+
+void NeighbourCheck::refresh_boxes(int agent, double from, double to) {
+  const Trajectory& t = trajectories_[agent];
+  if (t.empty()) return;
+  const double W = index_.window_length();
+  const auto first = static_cast<std::int32_t>(std::max(0.0, std::floor((from - index_.t0()) / W) - 1.0));
+  const auto last = static_cast<std::int32_t>(std::min<double>(windows_ - 1, std::floor((to - index_.t0()) / W) + 1.0));
+  for (std::int32_t w = first; w <= last; ++w) {
+    Vec2 lo, hi;
+    position_box(t, index_.window_start(w) - kBoxSlack, index_.window_start(w + 1) + kBoxSlack, lo, hi);
+    Box& b = boxes_[static_cast<std::size_t>(agent) * windows_ + w];
+    for (int d = 0; d < 2; ++d) {
+      b.lo[d] = std::nextafter(static_cast<float>(lo[d]), -INFINITY);
+      b.hi[d] = std::nextafter(static_cast<float>(hi[d]), INFINITY);
+    }
+  }
+}
+
+const std::vector<int>& NeighbourCheck::candidates(std::int32_t window, const TrajectoryIndex::Buckets& box,
+                                                   double from, double to) {
+  // The same window, buckets and times give the same answer until the index
+  // changes: the timings of one shortcut and the ends tried from one start
+  // share most windows.
+  Memo& m = memo_[static_cast<std::size_t>(window) & (memo_.size() - 1)];
+  if (m.generation == generation_ && m.window == window && m.from == from && m.to == to && m.box == box)
+    return m.agents;
+  m.generation = generation_;
+  m.window = window;
+  m.from = from;
+  m.to = to;
+  m.box = box;
+  index_.query_agents(box, from, to, m.agents, seen_);
+  return m.agents;
 }
 
 bool NeighbourCheck::clear(int agent, const std::vector<Waypoint>& stretch) {
@@ -133,18 +188,25 @@ bool NeighbourCheck::clear(int agent, const std::vector<Waypoint>& stretch) {
     // A window's entries hold its pieces up to its closing boundary, so
     // [s, end) in windows alone is a superset for [s, end]; the next window
     // starts at end.
-    index_.query(lo, hi, r + max_radius_, s, end < tb ? end - kBoundary : end, hits_);
-    int last = -1;
-    for (const IndexHit& h : hits_) {  // sorted by agent
-      if (h.agent == last || h.agent == agent || h.agent == blocker_) continue;
-      last = h.agent;
-      const Trajectory& other = trajectories_[h.agent];
-      const double R = r + radii_[h.agent];
-      if (other.empty() || apart(other, lo, hi, R, s, end)) continue;
+    // The window's position boxes answer most "apart" tests without a search
+    // (they cover [s, end], so they say "apart" only when the exact box does).
+    const std::int32_t wi = static_cast<std::int32_t>(std::floor((s - index_.t0()) / W));
+    const bool boxed = wi >= 0 && wi < windows_ && index_.window_start(wi) <= s &&
+                       end <= index_.window_start(wi + 1);
+    for (int j : candidates(wi, index_.buckets(lo, hi, r + max_radius_), s, end < tb ? end - kBoundary : end)) {
+      if (j == agent || j == blocker_) continue;
+      const Trajectory& other = trajectories_[j];
+      const double R = r + radii_[j];
+      if (other.empty()) continue;
+      if (boxed) {
+        const Box& b = boxes_[static_cast<std::size_t>(j) * windows_ + wi];
+        if (boxes_apart(lo, hi, Vec2(b.lo[0], b.lo[1]), Vec2(b.hi[0], b.hi[1]), R)) continue;
+      }
+      if (apart(other, lo, hi, R, s, end)) continue;
       ++pairs_tested_;
       if (!stretch_clear(stretch, other, R, s, end)) {
         blocked_ = agent;
-        blocker_ = h.agent;
+        blocker_ = j;
         return false;
       }
     }

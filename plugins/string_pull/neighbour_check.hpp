@@ -38,7 +38,11 @@ class NeighbourCheck {
   bool clear(int agent, const std::vector<Waypoint>& stretch);
 
   // Agent's trajectory changed over [from, to]: enter its new pieces.
-  void committed(int agent, double from, double to) { index_.insert(agent, from, to); }
+  void committed(int agent, double from, double to) {
+    index_.insert(agent, from, to);
+    ++generation_;
+    refresh_boxes(agent, from, to);
+  }
 
   std::int64_t pairs_tested() const { return pairs_tested_; }
 
@@ -47,7 +51,30 @@ class NeighbourCheck {
   const std::vector<double>& radii_;
   double max_radius_ = 0.0;
   TrajectoryIndex index_;
-  std::vector<IndexHit> hits_;
+  // The index's candidates for one window's query, remembered per window
+  // (direct-mapped) until the index changes.
+  struct Memo {
+    std::uint64_t generation = ~std::uint64_t{0};
+    std::int32_t window = -1;
+    double from = 0.0, to = 0.0;
+    TrajectoryIndex::Buckets box{};
+    std::vector<int> agents;
+  };
+  const std::vector<int>& candidates(std::int32_t window, const TrajectoryIndex::Buckets& box, double from,
+                                     double to);
+  std::vector<Memo> memo_ = std::vector<Memo>(1024);
+  std::uint64_t generation_ = 0;
+  std::vector<char> seen_;  // the index's scratch
+  // Per agent and index window, the box of its positions over the window
+  // (a little more): a cheap first "apart" test. At most kMaxBoxes in all:
+  // windows past windows_ go without.
+  // Floats rounded outwards: 16 bytes, and never smaller than the exact box.
+  struct Box {
+    float lo[2], hi[2];
+  };
+  std::int32_t windows_ = 0;
+  std::vector<Box> boxes_;  // [agent * windows_ + window]
+  void refresh_boxes(int agent, double from, double to);
   int blocked_ = -1;  // the agent whose candidate blocker_ refused last
   int blocker_ = -1;
   std::int64_t pairs_tested_ = 0;

@@ -24,7 +24,7 @@ TrajectoryIndex::TrajectoryIndex(const Grid& grid, const std::vector<Trajectory>
   rest_after_.resize(buckets);
   for (const Trajectory& t : trajectories)
     if (!t.empty()) max_window_ = std::max(max_window_, window_of(t.waypoints.back().t));
-  cells_.resize(static_cast<std::size_t>(std::min(max_window_, window_cap_) + 1) * buckets);
+  cells_.resize(static_cast<std::size_t>(std::min(max_window_, window_cap_) + 1) * buckets, 0);
   for (int i = 0; i < static_cast<int>(trajectories.size()); ++i) insert(i, -INFINITY, INFINITY);
 }
 
@@ -40,16 +40,35 @@ std::int32_t TrajectoryIndex::window_of(double t) const {
   return static_cast<std::int32_t>(std::min(w, static_cast<double>(kMaxWindow)));
 }
 
-std::vector<int>& TrajectoryIndex::cell(int b, std::int32_t w) {
+std::uint32_t& TrajectoryIndex::cell(int b, std::int32_t w) {
   const std::size_t buckets = rest_before_.size();
   const std::size_t need = static_cast<std::size_t>(std::min(w, window_cap_) + 1) * buckets;
-  if (cells_.size() < need) cells_.resize(need);
+  if (cells_.size() < need) cells_.resize(need, 0);
   return cells_[static_cast<std::size_t>(std::min(w, window_cap_)) * buckets + b];
 }
 
-const std::vector<int>* TrajectoryIndex::find_cell(int b, std::int32_t w) const {
+std::uint32_t TrajectoryIndex::find_cell(int b, std::int32_t w) const {
   const std::size_t k = static_cast<std::size_t>(std::min(w, window_cap_)) * rest_before_.size() + b;
-  return k < cells_.size() ? &cells_[k] : nullptr;
+  return k < cells_.size() ? cells_[k] : 0;
+}
+
+void TrajectoryIndex::add(std::uint32_t& list, int agent) {
+  int* free_slot = nullptr;
+  for (std::uint32_t c = list; c != 0; c = chunks_[c - 1].next)
+    for (int& a : chunks_[c - 1].agent) {
+      if (a == agent) return;
+      if (a < 0 && free_slot == nullptr) free_slot = &a;
+    }
+  if (free_slot != nullptr) {
+    *free_slot = agent;
+    return;
+  }
+  Chunk fresh;
+  std::fill(std::begin(fresh.agent), std::end(fresh.agent), -1);
+  fresh.agent[0] = agent;
+  fresh.next = list;
+  chunks_.push_back(fresh);
+  list = static_cast<std::uint32_t>(chunks_.size());
 }
 
 void TrajectoryIndex::add(std::vector<int>& list, int agent) {
@@ -93,15 +112,16 @@ void TrajectoryIndex::query(const Vec2& lo, const Vec2& hi, double margin, doubl
     for (int x = x0; x <= x1; ++x) {
       const int b = y * nbx_ + x;
       for (std::int32_t w = w0; w <= w1; ++w) {
-        const std::vector<int>* c = find_cell(b, w);
-        if (c == nullptr) continue;
+        const std::uint32_t c = find_cell(b, w);
+        if (c == 0) continue;
         if (w < window_cap_) {
-          for (int a : *c) out.push_back({a, w});
+          for_each_agent(c, [&](int a) { out.push_back({a, w}); });
           continue;
         }
         // The shared last list: its agents may be in any window from here on.
-        for (int a : *c)
+        for_each_agent(c, [&](int a) {
           for (std::int32_t v = w; v <= w1; ++v) out.push_back({a, v});
+        });
         break;
       }
       // Resting entries only where the rest overlaps [from, to].
@@ -112,6 +132,58 @@ void TrajectoryIndex::query(const Vec2& lo, const Vec2& hi, double margin, doubl
     }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+TrajectoryIndex::Buckets TrajectoryIndex::buckets(const Vec2& lo, const Vec2& hi, double margin) const {
+  return {bx(lo.x() - margin), by(lo.y() - margin), bx(hi.x() + margin), by(hi.y() + margin)};
+}
+
+void TrajectoryIndex::query_agents(const Buckets& box, double from, double to, std::vector<int>& out,
+                                   std::vector<char>& seen) const {
+  out.clear();
+  auto take = [&](int a) {
+    if (!seen[a]) {
+      seen[a] = 1;
+      out.push_back(a);
+    }
+  };
+  const std::int32_t w0 = window_of(from);
+  const std::int32_t w1 = std::min(window_of(std::min(to, window_start(kMaxWindow))), max_window_);
+  // Gather the lists first and prefetch their first chunks, so their cache
+  // misses overlap.
+  constexpr int kGather = 32;
+  std::uint32_t lists[kGather];
+  int n = 0;
+  auto gather = [&](std::uint32_t c) {
+    if (n == kGather) {
+      for (int k = 0; k < n; ++k) for_each_agent(lists[k], take);
+      n = 0;
+    }
+    __builtin_prefetch(&chunks_[c - 1]);
+    lists[n++] = c;
+  };
+  for (int y = box.y0; y <= box.y1; ++y)
+    for (int x = box.x0; x <= box.x1; ++x) {
+      const int b = y * nbx_ + x;
+      // As query(): the shared last list stands for every window from there on.
+      for (std::int32_t w = w0; w <= w1; ++w) {
+        const std::uint32_t c = find_cell(b, w);
+        if (c == 0) continue;
+        gather(c);
+        if (w >= window_cap_) break;
+      }
+    }
+  for (int k = 0; k < n; ++k) for_each_agent(lists[k], take);
+  for (int y = box.y0; y <= box.y1; ++y)
+    for (int x = box.x0; x <= box.x1; ++x) {
+      const int b = y * nbx_ + x;
+      for (int a : rest_before_[b])
+        if (from <= trajectories_[a].start_time()) take(a);
+      for (int a : rest_after_[b])
+        if (to >= trajectories_[a].end_time()) take(a);
+    }
+  for (int a : out) seen[a] = 0;
+  std::sort(out.begin(), out.end());
 }
 
 }  // namespace taut

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "common/random_trajectories.hpp"
@@ -112,6 +113,42 @@ TEST(TrajectoryIndex, SeesChangedTrajectoriesAfterInsert) {
   index.query({10, 3}, {10, 3}, 0.7, 0.0, 10.0, hits);
   ASSERT_FALSE(hits.empty());
   EXPECT_EQ(hits.front().agent, 1);
+}
+
+TEST(TrajectoryIndex, QueryAgentsAreTheAgentsOfQuery) {
+  // Crowded (more agents per list than one chunk holds), on a non-square map,
+  // before and after trajectories change (duplicates and stale entries).
+  const Grid g(13, 6);
+  MotionOptions o;
+  o.x_hi = 12.0;
+  o.y_hi = 5.0;
+  o.t_max = 6.0;
+  auto tr = random_motions(80, o, 11);
+  TrajectoryIndex index(g, tr, 0.0, 3, 2.0);
+  std::vector<char> seen(tr.size(), 0);
+  std::vector<IndexHit> hits;
+  std::vector<int> agents;
+  int compared = 0;
+  for (int round = 0; round < 2; ++round) {
+    for (int q = 0; q < 80; ++q) {
+      const Vec2 lo(q % 12, (q * 7) % 5), hi = lo + Vec2(0.5 * (q % 3), 0.5);
+      const double from = (q % 9) * 0.7, to = q % 5 == 0 ? INFINITY : from + 0.5 + q % 4;
+      index.query(lo, hi, 0.7, from, to, hits);
+      index.query_agents(index.buckets(lo, hi, 0.7), from, to, agents, seen);
+      std::vector<int> want;
+      for (const IndexHit& h : hits)
+        if (want.empty() || want.back() != h.agent) want.push_back(h.agent);
+      EXPECT_EQ(agents, want) << "round " << round << " query " << q;
+      compared += static_cast<int>(want.size());
+    }
+    EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](char c) { return c == 0; }));
+    const auto moved = random_motions(80, o, 12);
+    for (int i = 0; i < 80; i += 2) {
+      tr[i] = moved[i];
+      index.insert(i, -INFINITY, INFINITY);
+    }
+  }
+  EXPECT_GT(compared, 500);
 }
 
 TEST(MovingObstacles, CollectedPiecesReproduceTheTrajectories) {

@@ -9,7 +9,7 @@
 // resting places are entered once, without a window.
 //
 // Storage is dense: one small agent list per (bucket, window), so a query
-// reads its buckets' lists directly. Windows after the 2^22 / buckets-th are
+// reads its buckets' lists directly (the lists' chunks share one pool). Windows after the 2^22 / buckets-th are
 // folded into the last one (still a superset).
 //
 // The index answers with a superset: when a trajectory changes, its new pieces
@@ -52,6 +52,19 @@ class TAUT_API TrajectoryIndex {
   void query(const Vec2& lo, const Vec2& hi, double margin, double from, double to,
              std::vector<IndexHit>& out) const;
 
+  // The buckets a query of the box [lo, hi] with `margin` reads.
+  struct Buckets {
+    int x0, y0, x1, y1;
+    friend bool operator==(const Buckets&, const Buckets&) = default;
+  };
+  Buckets buckets(const Vec2& lo, const Vec2& hi, double margin) const;
+
+  // The agents of query()'s hits for the same buckets and times, sorted,
+  // without duplicates (the same set, without sorting (agent, window) pairs).
+  // `seen` is scratch: at least one entry per agent, all zero, left all zero.
+  void query_agents(const Buckets& box, double from, double to, std::vector<int>& out,
+                    std::vector<char>& seen) const;
+
   double t0() const { return t0_; }
   // Time range of one window.
   double window_start(std::int32_t w) const { return t0_ + w * window_; }
@@ -61,10 +74,25 @@ class TAUT_API TrajectoryIndex {
   int bx(double x) const;
   int by(double y) const;
   std::int32_t window_of(double t) const;
-  // The window's list of bucket b (windows past the cap share the last list).
-  std::vector<int>& cell(int b, std::int32_t w);
-  const std::vector<int>* find_cell(int b, std::int32_t w) const;
+  // A list's agents live in chunks of a pool (newest chunk first), so lists
+  // cost no allocation of their own and a query reads few cache lines.
+  struct Chunk {
+    static constexpr int kSize = 7;
+    int agent[kSize];          // -1: free
+    std::uint32_t next = 0;    // the next chunk + 1; 0: none
+  };
+  // The window's list of bucket b (windows past the cap share the last list):
+  // the first chunk + 1, 0 when empty.
+  std::uint32_t& cell(int b, std::int32_t w);
+  std::uint32_t find_cell(int b, std::int32_t w) const;
+  template <class F>
+  void for_each_agent(std::uint32_t list, F f) const {
+    for (; list != 0; list = chunks_[list - 1].next)
+      for (int a : chunks_[list - 1].agent)
+        if (a >= 0) f(a);
+  }
   void add_piece(int agent, const Waypoint& p, const Waypoint& q);
+  void add(std::uint32_t& list, int agent);
   static void add(std::vector<int>& list, int agent);
 
   const std::vector<Trajectory>& trajectories_;
@@ -74,7 +102,8 @@ class TAUT_API TrajectoryIndex {
   int nbx_, nby_;
   std::int32_t max_window_ = 0;   // the last window any trajectory reaches
   std::int32_t window_cap_ = 0;   // windows stored: [0, window_cap_]
-  std::vector<std::vector<int>> cells_;        // [window * buckets + bucket]
+  std::vector<std::uint32_t> cells_;  // [window * buckets + bucket]: its list
+  std::vector<Chunk> chunks_;
   std::vector<std::vector<int>> rest_before_;  // [bucket]: agents resting there before they start
   std::vector<std::vector<int>> rest_after_;   // [bucket]: after they end
 };
