@@ -31,10 +31,12 @@ bool comes_closer(const RelativeMotion& m, double R) {
 
 // The box of `other`'s positions over [from, to]: its waypoints inside and
 // its two ends (it rests at its first and last waypoint outside its span).
-void position_box(const Trajectory& other, double from, double to, Vec2& olo, Vec2& ohi) {
+// `k` starts at most at the first waypoint later than `from` and is left
+// there, so boxes of later spans can go on from it.
+void position_box(const Trajectory& other, double from, double to, Vec2& olo, Vec2& ohi, std::size_t& k0) {
   const std::vector<Waypoint>& w = other.waypoints;
-  auto later = [](double v, const Waypoint& p) { return v < p.t; };
-  std::size_t k = std::upper_bound(w.begin(), w.end(), from, later) - w.begin();
+  while (k0 < w.size() && w[k0].t <= from) ++k0;
+  std::size_t k = k0;
   olo = k == 0 ? w.front().pos() : k == w.size() ? w.back().pos() : lerp(w[k - 1], w[k], from);
   ohi = olo;
   for (; k < w.size() && w[k].t <= to; ++k) {
@@ -58,7 +60,10 @@ bool boxes_apart(const Vec2& lo, const Vec2& hi, const Vec2& olo, const Vec2& oh
 // True iff `other` stays farther than R from the box [lo, hi] over [from, to].
 bool apart(const Trajectory& other, const Vec2& lo, const Vec2& hi, double R, double from, double to) {
   Vec2 olo, ohi;
-  position_box(other, from, to, olo, ohi);
+  auto later = [](double v, const Waypoint& p) { return v < p.t; };
+  std::size_t k = std::upper_bound(other.waypoints.begin(), other.waypoints.end(), from, later) -
+                  other.waypoints.begin();
+  position_box(other, from, to, olo, ohi, k);
   return boxes_apart(lo, hi, olo, ohi, R);
 }
 
@@ -127,9 +132,15 @@ void NeighbourCheck::refresh_boxes(int agent, double from, double to) {
   const double W = index_.window_length();
   const auto first = static_cast<std::int32_t>(std::max(0.0, std::floor((from - index_.t0()) / W) - 1.0));
   const auto last = static_cast<std::int32_t>(std::min<double>(windows_ - 1, std::floor((to - index_.t0()) / W) + 1.0));
+  std::size_t k = 0;  // one walk along the trajectory for all the windows
+  if (first > 0) {
+    auto later = [](double v, const Waypoint& p) { return v < p.t; };
+    k = std::upper_bound(t.waypoints.begin(), t.waypoints.end(), index_.window_start(first) - kBoxSlack, later) -
+        t.waypoints.begin();
+  }
   for (std::int32_t w = first; w <= last; ++w) {
     Vec2 lo, hi;
-    position_box(t, index_.window_start(w) - kBoxSlack, index_.window_start(w + 1) + kBoxSlack, lo, hi);
+    position_box(t, index_.window_start(w) - kBoxSlack, index_.window_start(w + 1) + kBoxSlack, lo, hi, k);
     Box& b = boxes_[static_cast<std::size_t>(agent) * windows_ + w];
     for (int d = 0; d < 2; ++d) {
       b.lo[d] = std::nextafter(static_cast<float>(lo[d]), -INFINITY);
