@@ -28,13 +28,13 @@ TrajectoryIndex::TrajectoryIndex(const Grid& grid, const std::vector<Trajectory>
   for (int i = 0; i < static_cast<int>(trajectories.size()); ++i) insert(i, -INFINITY, INFINITY);
 }
 
-int TrajectoryIndex::bx(double x) const {
+inline int TrajectoryIndex::bx(double x) const {
   return std::clamp(static_cast<int>(std::floor((x + 0.5) / bucket_)), 0, nbx_ - 1);
 }
-int TrajectoryIndex::by(double y) const {
+inline int TrajectoryIndex::by(double y) const {
   return std::clamp(static_cast<int>(std::floor((y + 0.5) / bucket_)), 0, nby_ - 1);
 }
-std::int32_t TrajectoryIndex::window_of(double t) const {
+inline std::int32_t TrajectoryIndex::window_of(double t) const {
   const double w = std::floor((t - t0_) / window_);
   if (!(w > 0.0)) return 0;
   return static_cast<std::int32_t>(std::min(w, static_cast<double>(kMaxWindow)));
@@ -47,7 +47,7 @@ std::uint32_t& TrajectoryIndex::cell(int b, std::int32_t w) {
   return cells_[static_cast<std::size_t>(std::min(w, window_cap_)) * buckets + b];
 }
 
-std::uint32_t TrajectoryIndex::find_cell(int b, std::int32_t w) const {
+inline std::uint32_t TrajectoryIndex::find_cell(int b, std::int32_t w) const {
   const std::size_t k = static_cast<std::size_t>(std::min(w, window_cap_)) * rest_before_.size() + b;
   return k < cells_.size() ? cells_[k] : 0;
 }
