@@ -1,5 +1,5 @@
 // The exact mode of string_pull on hand-built plans: the exact pair test of a
-// stretch against a trajectory, the two constructed cases of the issue (a
+// stretch against a trajectory, the two constructed cases of the requirements (a
 // waypoint the paper's rule freezes that the exact rule pulls safely, and a
 // shortcut that would meet a neighbour only in its middle), the frozen
 // ablation, determinism, budgets and configuration.
