@@ -66,6 +66,8 @@ LorrProblem read_lorr_problem(const std::string& path) {
     const std::size_t at = std::min<std::size_t>(e.byte, text.size());
     const int line = 1 + int(std::count(text.begin(), text.begin() + std::ptrdiff_t(at), '\n'));
     throw input_error(path, line, "not valid JSON");
+  } catch (const nlohmann::json::exception& e) {  // a number beyond any number type
+    throw input_error(path, io_detail::line_of_quoted(text, e.what()), "not valid JSON: a number out of range");
   }
   if (!j.is_object()) throw input_error(path, 1, "expected a JSON object");
   auto field = [&](const char* key, bool (nlohmann::json::*is)() const, const char* type) -> const nlohmann::json& {

@@ -91,6 +91,20 @@ inline std::string base_name(const std::string& path) {
   return std::filesystem::path(path).filename().string();
 }
 
+// The line of `text` holding the first occurrence of the last '...'-quoted
+// part of `message` (the JSON library names an out-of-range number so), or 1.
+inline int line_of_quoted(std::string_view text, const std::string& message) {
+  const std::size_t close = message.rfind('\'');
+  if (close == std::string::npos || close == 0) return 1;
+  const std::size_t open = message.rfind('\'', close - 1);
+  if (open == std::string::npos) return 1;
+  const std::size_t at = text.find(std::string_view(message).substr(open + 1, close - open - 1));
+  if (at == std::string_view::npos) return 1;
+  int line = 1;
+  for (std::size_t i = 0; i < at; ++i) line += text[i] == '\n';
+  return line;
+}
+
 // "file:line: what"
 inline Error input_error(const std::string& file, int line, const std::string& what) {
   return Error(Code::InputError, file + ":" + std::to_string(line) + ": " + what);
