@@ -22,6 +22,8 @@ void Guidance::attach(const GridMoves& moves, std::size_t agents, const Guidance
   vertex_cost_ = std::uint32_t(std::lround(options.vertex * kOrthogonalCost));
   weight_ = options.weight;
   penalty_cap_ = std::uint32_t(std::lround(options.cap * kOrthogonalCost));
+  one_way_cost_ = std::uint32_t(std::lround(options.one_way * kOrthogonalCost));
+  crowd_cost_ = std::uint32_t(std::lround(std::min(options.crowd, 1000.0) * kOrthogonalCost));
   if (moves_ == &moves && guides_.size() == agents && through_.size() == moves.size()) return;
   moves_ = &moves;
   guides_.assign(agents, Guide{});
@@ -49,6 +51,28 @@ std::uint32_t Guidance::step_distance(CellId a, CellId b) const {
   if (moves_->connectivity() == 4) return std::uint32_t(dx + dy) * kOrthogonalCost;
   const int lo = std::min(dx, dy), hi = std::max(dx, dy);
   return std::uint32_t(lo) * kDiagonalCost + std::uint32_t(hi - lo) * kOrthogonalCost;
+}
+
+std::uint32_t Guidance::lane_cost(CellId u, int m) const {
+  if (one_way_cost_ == 0) return 0;
+  const int x = moves_->x_of(u), y = moves_->y_of(u);
+  const int dx = kMoves[m].dx, dy = kMoves[m].dy;
+  std::uint32_t c = 0;
+  // Even bands of rows run east (dx > 0), odd ones west; even bands of
+  // columns run south (dy > 0), odd ones north.
+  if (dx != 0 && (dx > 0) != ((y / options_.lane_rows) % 2 == 0)) c += one_way_cost_;
+  if (dy != 0 && (dy > 0) != ((x / options_.lane_columns) % 2 == 0)) c += one_way_cost_;
+  return c;
+}
+
+void Guidance::measure_crowds(const CrowdMap& crowds) {
+  crowd_.assign(moves_->size(), 0);
+  const double t = options_.crowd_threshold;
+  for (std::size_t c = 0; c < crowd_.size() && c < crowds.size(); ++c) {
+    const double share = crowds.share(CellId(c));
+    if (share > t)
+      crowd_[c] = std::uint16_t(std::min(65535.0, std::round(crowd_cost_ * (share - t) / (1.0 - t))));
+  }
 }
 
 std::uint32_t Guidance::path_value(const Guide& g, CellId c, const DistanceTable& table) const {
@@ -111,10 +135,13 @@ void Guidance::add_flow(const Guide& g, std::uint32_t from, int sign) {
 }
 
 GuidanceStats Guidance::update(const CellId* at, const std::vector<CellId>& goals,
-                               const std::vector<const DistanceTable*>& tables) {
+                               const std::vector<const DistanceTable*>& tables,
+                               const CrowdMap* crowds) {
   GuidanceStats stats;
   const std::size_t n = guides_.size();
   if (n == 0) return stats;
+  if (crowd_cost_ > 0 && crowds) measure_crowds(*crowds);
+  else crowd_.clear();
   // Groups: 1 goal changed (or no path), 2 off its path, 3 refreshed.
   redo_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -231,8 +258,8 @@ void Guidance::search(CellId start, CellId goal, const DistanceTable& table, Gui
       const std::uint32_t same = flow_[std::size_t(u) * 8 + std::size_t(m - 1)];
       const std::uint32_t opposite = flow_[std::size_t(v) * 8 + std::size_t(kOpposite[m] - 1)];
       const std::uint32_t cost =
-          move_cost(m) + std::min(penalty_cap_, contra_cost_ * (same + 1) * opposite +
-                                                    vertex_cost_ * through_[v]);
+          move_cost(m) + lane_cost(u, m) + (crowd_.empty() ? 0u : crowd_[v]) +
+          std::min(penalty_cap_, contra_cost_ * (same + 1) * opposite + vertex_cost_ * through_[v]);
       const std::uint32_t gv = gu + cost;
       if (stamp_[v] == generation_ && g_[v] <= gv) continue;
       stamp_[v] = generation_;

@@ -8,8 +8,10 @@
 // there: moving u -> v costs its length (29 or 41) plus `contraflow` times
 // the contraflow pairs it adds, (paths moving u -> v + 1) x (paths moving
 // v -> u), plus `vertex` times the number of paths through v (both weights
-// in orthogonal steps; the paper's sum of contraflow and vertex congestion). The agent's distance table is the A* heuristic (admissible and
-// consistent: traffic only adds cost). A path whose search exceeds its
+// in orthogonal steps; the paper's sum of contraflow and vertex congestion),
+// plus, when set, a one-way lane cost and a crowd cost measured from the
+// agents' cells (GuidanceOptions). The agent's distance table is the A*
+// heuristic (admissible and consistent: these costs only add). A path whose search exceeds its
 // expansion budget is the plain shortest path (descent on the table).
 //
 // PIBT then ranks an agent's candidate cells by h(c) = rem(j), the path's
@@ -32,6 +34,7 @@
 #include <vector>
 
 #include "distance_table.hpp"
+#include "taut/core/crowd_map.hpp"
 #include "grid_moves.hpp"
 
 namespace taut::pibt8 {
@@ -49,6 +52,23 @@ struct GuidanceOptions {
   // a move costs at most 1 + cap times its length and, with weight >= 1 +
   // cap, the search is nearly greedy (few expansions).
   double cap = 1e6;
+  // One-way lanes (highways: Cohen, Uras, Koenig, "Feasibility Study: Using
+  // Highways for Bounded-Suboptimal MAPF", SoCS 2015): a move against its
+  // lane's direction costs `one_way` orthogonal steps more. Rows are cut
+  // into bands of `lane_rows` rows, alternately eastbound (the first band)
+  // and westbound; columns into bands of `lane_columns` columns, alternately
+  // southbound (y growing) and northbound. A diagonal move pays for each of
+  // its parts that runs against its lane. 0: no lanes.
+  double one_way = 0.0;
+  int lane_rows = 1, lane_columns = 1;
+  // Crowds: entering a cell costs up to `crowd` orthogonal steps more, in
+  // proportion to how far the share of occupied free cells in the
+  // (2 crowd_radius + 1)^2 square around it exceeds `crowd_threshold` (at
+  // the agents' positions when the window starts), so new guide paths go
+  // round a jam instead of feeding it. 0: off.
+  double crowd = 0.0;
+  double crowd_threshold = 0.5;
+  int crowd_radius = 2;
 };
 
 struct GuidanceStats {
@@ -64,9 +84,11 @@ class Guidance {
   void attach(const GridMoves& moves, std::size_t agents, const GuidanceOptions& options);
 
   // Before a window: new guide paths for the agents whose goal changed, who
-  // left their path, who have none, and `refresh` more.
+  // left their path, who have none, and `refresh` more. `crowds` (measured
+  // at `at` with options.crowd_radius) is needed iff options.crowd > 0.
   GuidanceStats update(const CellId* at, const std::vector<CellId>& goals,
-                       const std::vector<const DistanceTable*>& tables);
+                       const std::vector<const DistanceTable*>& tables,
+                       const CrowdMap* crowds = nullptr);
 
   // After each step (and before the first): follows the agents along their
   // paths, releasing the traffic of the part walked.
@@ -98,6 +120,8 @@ class Guidance {
 
   std::uint32_t path_value(const Guide& g, CellId c, const DistanceTable& table) const;
   std::uint32_t step_distance(CellId a, CellId b) const;  // obstacle-free, table units
+  std::uint32_t lane_cost(CellId u, int m) const;  // one_way penalty of move m out of u
+  void measure_crowds(const CrowdMap& crowds);  // crowd_ from the shares
   void add_flow(const Guide& g, std::uint32_t from, int sign);
   void search(CellId start, CellId goal, const DistanceTable& table, Guide& g,
               GuidanceStats& stats);
@@ -109,6 +133,9 @@ class Guidance {
   std::uint32_t contra_cost_ = 29, vertex_cost_ = 0;
   double weight_ = 1.0;
   std::uint32_t penalty_cap_ = 0;
+  std::uint32_t one_way_cost_ = 0;
+  std::uint32_t crowd_cost_ = 0;
+  std::vector<std::uint16_t> crowd_;  // per cell: the crowd cost of entering it
   std::vector<Guide> guides_;
   std::vector<std::uint16_t> flow_;     // 8 per cell: paths leaving by each move
   std::vector<std::uint16_t> through_;  // paths through each cell

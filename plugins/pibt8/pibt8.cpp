@@ -127,6 +127,24 @@ Status Pibt8Generator::configure(const Params& params) {
   options_.guide.cap = params.get_double("guidance_cap", options_.guide.cap);
   if (!(options_.guide.cap >= 0.0 && options_.guide.cap <= 1e6))
     params.fail("guidance_cap", "must be in [0, 1e6]");
+  options_.guide.one_way = params.get_double("guidance_one_way", options_.guide.one_way);
+  if (!(options_.guide.one_way >= 0.0 && options_.guide.one_way <= 1000.0))
+    params.fail("guidance_one_way", "must be in [0, 1000]");
+  const std::int64_t rows = params.get_int("lane_rows", options_.guide.lane_rows);
+  if (rows < 1 || rows > 1000000) params.fail("lane_rows", "must be in 1 .. 1000000");
+  options_.guide.lane_rows = int(rows);
+  const std::int64_t columns = params.get_int("lane_columns", options_.guide.lane_columns);
+  if (columns < 1 || columns > 1000000) params.fail("lane_columns", "must be in 1 .. 1000000");
+  options_.guide.lane_columns = int(columns);
+  options_.guide.crowd = params.get_double("guidance_crowd", options_.guide.crowd);
+  if (!(options_.guide.crowd >= 0.0 && options_.guide.crowd <= 1000.0))
+    params.fail("guidance_crowd", "must be in [0, 1000]");
+  options_.guide.crowd_threshold = params.get_double("crowd_threshold", options_.guide.crowd_threshold);
+  if (!(options_.guide.crowd_threshold >= 0.0 && options_.guide.crowd_threshold < 1.0))
+    params.fail("crowd_threshold", "must be in [0, 1)");
+  const std::int64_t radius = params.get_int("crowd_radius", options_.guide.crowd_radius);
+  if (radius < 0 || radius > 100) params.fail("crowd_radius", "must be in 0 .. 100");
+  options_.guide.crowd_radius = int(radius);
   return Status::success();
 }
 
@@ -303,7 +321,10 @@ Status Pibt8Generator::plan(const Problem& problem, int connectivity, std::int64
       const auto tg = std::chrono::steady_clock::now();
       guidance_.attach(cache_.moves(), query.size(), options_.guide);
       guidance_.advance(query.starts.data());
-      const GuidanceStats gs = guidance_.update(query.starts.data(), query.goals, tables);
+      if (options_.guide.crowd > 0.0)
+        crowds_.measure(grid, query.starts, options_.guide.crowd_radius);
+      const GuidanceStats gs = guidance_.update(query.starts.data(), query.goals, tables,
+                                                options_.guide.crowd > 0.0 ? &crowds_ : nullptr);
       pibt.set_guidance(&guidance_);
       stats["guide_paths"] = double(gs.paths);
       stats["guide_expansions"] = double(gs.expansions);

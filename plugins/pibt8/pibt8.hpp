@@ -86,6 +86,7 @@ class Pibt8Generator : public ConfigurationGenerator {
   Pibt8Options options_;
   DistanceCache cache_;
   Guidance guidance_;  // kept across windows, like the tables
+  CrowdMap crowds_;    // the guide paths' crowd costs, measured per window
 };
 
 }  // namespace taut::pibt8

@@ -166,3 +166,116 @@ TEST(Pibt8Guidance, WindowedPlansStayValidAndTheSameForASeed) {
 }
 
 }  // namespace
+
+namespace {
+
+// Three 12-long corridors, y = 0, 3 and 6, joined by the first and last
+// columns: bands of three rows make them eastbound, westbound, eastbound.
+const std::vector<std::string> kThreeCorridors = {
+    "............",
+    ".@@@@@@@@@@.",
+    ".@@@@@@@@@@.",
+    "............",
+    ".@@@@@@@@@@.",
+    ".@@@@@@@@@@.",
+    "............",
+};
+
+bool moves_west(const taut::Grid& g, const std::vector<CellId>& path, int y) {
+  for (std::size_t j = 0; j + 1 < path.size(); ++j)
+    if (g.y_of(path[j]) == y && g.y_of(path[j + 1]) == y && g.x_of(path[j + 1]) < g.x_of(path[j]))
+      return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(Pibt8Guidance, OneWayLanesSendAGuidePathRoundByALaneInItsDirection) {
+  for (int connectivity : {8, 4}) {
+    // Agent 0 goes east along the middle (westbound) corridor, agent 1 west
+    // along the top (eastbound) one, agent 2 west along the middle one.
+    Fleet f(kThreeCorridors, connectivity,
+            {{{1, 3}, {10, 3}}, {{10, 0}, {1, 0}}, {{10, 3}, {1, 3}}});
+    for (double one_way : {0.0, 3.0}) {
+      GuidanceOptions o{0.0, 0.0, 0};
+      o.one_way = one_way;
+      o.lane_rows = 3;
+      o.lane_columns = 100;  // every column southbound: its own test below
+      Guidance guide;
+      guide.attach(f.moves, 3, o);
+      guide.advance(f.starts.data());
+      const auto stats = guide.update(f.starts.data(), f.goals, f.table_of);
+      EXPECT_EQ(stats.fallbacks, 0);
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(guide.path(i).front(), f.starts[i]);
+        EXPECT_EQ(guide.path(i).back(), f.goals[i]);
+      }
+      // Against its lane the middle corridor is left for an eastbound one.
+      EXPECT_EQ(uses_row(f.grid, guide.path(0), 0) || uses_row(f.grid, guide.path(0), 6),
+                one_way > 0.0)
+          << "connectivity " << connectivity;
+      EXPECT_EQ(!moves_west(f.grid, guide.path(1), 0), one_way > 0.0) << "connectivity " << connectivity;
+      // With its lane: the straight way, lanes or not.
+      EXPECT_FALSE(uses_row(f.grid, guide.path(2), 0));
+      EXPECT_FALSE(uses_row(f.grid, guide.path(2), 6));
+    }
+  }
+}
+
+TEST(Pibt8Guidance, OneWayColumnsAlternateByBand) {
+  // Two vertical corridors, x = 0 and x = 3, joined at the top and bottom:
+  // bands of two columns make x = 0 southbound and x = 3 northbound.
+  std::vector<std::string> rows(13, ".@@.");
+  rows.front() = rows.back() = "....";
+  for (int connectivity : {8, 4}) {
+    // Agent 0 goes north along x = 0 (against), agent 1 north along x = 3.
+    Fleet f(rows, connectivity, {{{0, 11}, {0, 1}}, {{3, 11}, {3, 1}}});
+    GuidanceOptions o{0.0, 0.0, 0};
+    o.one_way = 4.0;
+    o.lane_rows = 100;
+    o.lane_columns = 2;
+    Guidance guide;
+    guide.attach(f.moves, 2, o);
+    guide.advance(f.starts.data());
+    guide.update(f.starts.data(), f.goals, f.table_of);
+    const auto on_column = [&](const std::vector<CellId>& p, int x) {
+      return std::any_of(p.begin(), p.end(), [&](CellId c) {
+        return f.grid.x_of(c) == x && f.grid.y_of(c) > 0 && f.grid.y_of(c) < 12;
+      });
+    };
+    EXPECT_TRUE(on_column(guide.path(0), 3)) << "connectivity " << connectivity;
+    EXPECT_FALSE(on_column(guide.path(1), 0)) << "connectivity " << connectivity;
+  }
+}
+
+// Agent 0's guide path east along the top corridor of kTwoCorridors, where
+// agents stand at x = 4, 4 + step, ... 9, with crowd costs from a radius 1.
+std::vector<CellId> path_past_standing_agents(int connectivity, int step, double crowd, double threshold) {
+  std::vector<std::pair<taut::Cell, taut::Cell>> sg = {{{1, 0}, {12, 0}}};
+  for (int x = 4; x <= 9; x += step) sg.push_back({{x, 0}, {x, 0}});
+  Fleet f(kTwoCorridors, connectivity, sg);
+  GuidanceOptions o{0.0, 0.0, 0};
+  o.crowd = crowd;
+  o.crowd_radius = 1;
+  o.crowd_threshold = threshold;
+  Guidance guide;
+  guide.attach(f.moves, sg.size(), o);
+  guide.advance(f.starts.data());
+  taut::CrowdMap crowds;
+  crowds.measure(f.grid, f.starts, 1);
+  const auto stats = guide.update(f.starts.data(), f.goals, f.table_of, &crowds);
+  EXPECT_EQ(stats.fallbacks, 0);
+  EXPECT_EQ(guide.path(0).back(), f.goals[0]);
+  return guide.path(0);
+}
+
+TEST(Pibt8Guidance, CrowdCostsSendAGuidePathRoundAJam) {
+  const taut::Grid g = grid_from_rows(kTwoCorridors);
+  for (int connectivity : {8, 4}) {
+    // Six agents stand in the corridor: with crowd costs the path goes round.
+    EXPECT_FALSE(uses_row(g, path_past_standing_agents(connectivity, 1, 0.0, 0.5), 2)) << connectivity;
+    EXPECT_TRUE(uses_row(g, path_past_standing_agents(connectivity, 1, 5.0, 0.5), 2)) << connectivity;
+    // A crowd under the threshold costs nothing: at most two of three cells taken.
+    EXPECT_FALSE(uses_row(g, path_past_standing_agents(connectivity, 2, 5.0, 0.7), 2)) << connectivity;
+  }
+}
