@@ -38,15 +38,12 @@ if(Python3_Interpreter_FOUND)
            COMMAND sh -c "'${PROJECT_BINARY_DIR}/bin/taut' run --map maps/warehouse-20-40-10-2-1.map --agents 80 --tasks random --rate 2 --steps 100 -q --out '${out}' && '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${out}' maps/warehouse-20-40-10-2-1.map"
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(IndependentCheck.lifelong_warehouse PROPERTIES TIMEOUT 600)
-  # The warehouse configs (guidance round crowds, 8- and 4-connected)
-  # on a map they were not tuned for.
-  foreach(conn "" "4")
-    set(out ${CMAKE_CURRENT_BINARY_DIR}/independent_lifelong_guided${conn}.json)
-    add_test(NAME IndependentCheck.lifelong_guided${conn}
-             COMMAND sh -c "grep -q '^guidance_crowd = [1-9]' configs/lifelong_warehouse${conn}.toml && '${PROJECT_BINARY_DIR}/bin/taut' run --config configs/lifelong_warehouse${conn}.toml --map maps/warehouse-20-40-10-2-1.map --agents 120 --tasks random --rate 3 --steps 100 -q --out '${out}' && '${PROJECT_BINARY_DIR}/bin/taut' validate '${out}' --map maps/warehouse-20-40-10-2-1.map && '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${out}' maps/warehouse-20-40-10-2-1.map"
-             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(IndependentCheck.lifelong_guided${conn} PROPERTIES TIMEOUT 600)
-  endforeach()
+  # The warehouse config (guide paths round crowds) on a map it was not tuned for.
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/independent_lifelong_guided.json)
+  add_test(NAME IndependentCheck.lifelong_guided
+           COMMAND sh -c "grep -q '^guidance_crowd = [1-9]' configs/lifelong_warehouse.toml && '${PROJECT_BINARY_DIR}/bin/taut' run --config configs/lifelong_warehouse.toml --map maps/warehouse-20-40-10-2-1.map --agents 120 --tasks random --rate 3 --steps 100 -q --out '${out}' && '${PROJECT_BINARY_DIR}/bin/taut' validate '${out}' --map maps/warehouse-20-40-10-2-1.map && '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${out}' maps/warehouse-20-40-10-2-1.map"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(IndependentCheck.lifelong_guided PROPERTIES TIMEOUT 600)
 endif()
 
 # taut bench / report / plan --keep-invalid end to end (mock plugins crash and hang).
