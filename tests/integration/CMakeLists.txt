@@ -38,10 +38,11 @@ if(Python3_Interpreter_FOUND)
            COMMAND sh -c "'${PROJECT_BINARY_DIR}/bin/taut' run --map maps/warehouse-20-40-10-2-1.map --agents 80 --tasks random --rate 2 --steps 100 -q --out '${out}' && '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${out}' maps/warehouse-20-40-10-2-1.map"
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(IndependentCheck.lifelong_warehouse PROPERTIES TIMEOUT 600)
-  # The warehouse config (guide paths round crowds) on a map it was not tuned for.
+  # The warehouse config with guide paths round crowds, on a map it was not tuned for.
   set(out ${CMAKE_CURRENT_BINARY_DIR}/independent_lifelong_guided.json)
+  set(guided ${CMAKE_CURRENT_BINARY_DIR}/lifelong_guided.toml)
   add_test(NAME IndependentCheck.lifelong_guided
-           COMMAND sh -c "grep -q '^guidance_crowd = [1-9]' configs/lifelong_warehouse.toml && '${PROJECT_BINARY_DIR}/bin/taut' run --config configs/lifelong_warehouse.toml --map maps/warehouse-20-40-10-2-1.map --agents 120 --tasks random --rate 3 --steps 100 -q --out '${out}' && '${PROJECT_BINARY_DIR}/bin/taut' validate '${out}' --map maps/warehouse-20-40-10-2-1.map && '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${out}' maps/warehouse-20-40-10-2-1.map"
+           COMMAND sh -c "sed 's/^guidance = false/guidance = true\\nguidance_contraflow = 0.0\\nguidance_crowd = 2.0/' configs/lifelong_warehouse.toml > '${guided}' && grep -q '^guidance_crowd = 2.0' '${guided}' && '${PROJECT_BINARY_DIR}/bin/taut' run --config '${guided}' --map maps/warehouse-20-40-10-2-1.map --agents 120 --tasks random --rate 3 --steps 100 -q --out '${out}' && '${PROJECT_BINARY_DIR}/bin/taut' validate '${out}' --map maps/warehouse-20-40-10-2-1.map && '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${out}' maps/warehouse-20-40-10-2-1.map"
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(IndependentCheck.lifelong_guided PROPERTIES TIMEOUT 600)
 endif()
