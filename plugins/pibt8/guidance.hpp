@@ -34,8 +34,8 @@
 #include <vector>
 
 #include "distance_table.hpp"
-#include "taut/core/crowd_map.hpp"
 #include "grid_moves.hpp"
+#include "taut/core/crowd_map.hpp"
 
 namespace taut::pibt8 {
 

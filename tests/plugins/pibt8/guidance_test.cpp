@@ -248,6 +248,8 @@ TEST(Pibt8Guidance, OneWayColumnsAlternateByBand) {
   }
 }
 
+namespace {
+
 // Agent 0's guide path east along the top corridor of kTwoCorridors, where
 // agents stand at x = 4, 4 + step, ... 9, with crowd costs from a radius 1.
 std::vector<CellId> path_past_standing_agents(int connectivity, int step, double crowd, double threshold) {
@@ -268,6 +270,8 @@ std::vector<CellId> path_past_standing_agents(int connectivity, int step, double
   EXPECT_EQ(guide.path(0).back(), f.goals[0]);
   return guide.path(0);
 }
+
+}  // namespace
 
 TEST(Pibt8Guidance, CrowdCostsSendAGuidePathRoundAJam) {
   const taut::Grid g = grid_from_rows(kTwoCorridors);
