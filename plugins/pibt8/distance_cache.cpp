@@ -44,15 +44,18 @@ unsigned available_cpus() {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
-void DistanceCache::attach(const Grid& grid, int connectivity) {
-  const std::uint64_t f = grid_fingerprint(grid, connectivity);
+void DistanceCache::attach(const Grid& grid, int connectivity, Lanes lanes) {
+  const std::uint64_t f =
+      grid_fingerprint(grid, connectivity) ^
+      (lanes.on() ? (std::uint64_t(lanes.rows) << 40 ^ std::uint64_t(lanes.columns) << 20 ^ 1u)
+                  : 0u);
   if (attached_ && f == fingerprint_ && moves_.width() == grid.width() &&
       moves_.height() == grid.height())
     return;
   fingerprint_ = f;
   attached_ = true;
   slots_.clear();
-  moves_ = GridMoves(grid, connectivity);
+  moves_ = GridMoves(grid, connectivity, lanes);
   held_ = 0;
 }
 

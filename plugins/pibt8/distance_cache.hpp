@@ -25,8 +25,8 @@ unsigned available_cpus();
 class DistanceCache {
  public:
   // Forgets every table unless `moves` describes the grid the cache was built
-  // on (same size, connectivity and fingerprint of the blocked cells).
-  void attach(const Grid& grid, int connectivity);
+  // on (same size, connectivity, lanes and fingerprint of the blocked cells).
+  void attach(const Grid& grid, int connectivity, Lanes lanes = {});
   const GridMoves& moves() const { return moves_; }
 
   // Starts a query: tables fetched from now on count as in use.

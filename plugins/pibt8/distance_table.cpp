@@ -209,7 +209,7 @@ template <class T>
 void DistanceTable::relax(std::vector<T*>& tiles, CellId u, std::uint32_t g,
                           std::uint32_t next) const {
   const GridMoves& moves = *moves_;
-  const bool canonical = moves.connectivity() == 8;
+  const bool canonical = moves.connectivity() == 8 && !moves.directed();
   const int x = u % moves.width(), y = u / moves.width();
   for (; next != 0; next &= next - 1) {
     const int m = __builtin_ctz(next) + 1;
@@ -238,7 +238,8 @@ void DistanceTable::relax(std::vector<T*>& tiles, CellId u, std::uint32_t g,
         const std::uint32_t had = kCanonical.of(t->entered[k], around);
         t->entered[k] |= bit;
         const std::uint32_t owed =
-            kCanonical.successors[m - 1][around] & ~had & (std::uint32_t(moves.mask(v)) >> 1);
+            kCanonical.successors[m - 1][around] & ~had &
+            (std::uint32_t(moves.reverse_mask(v)) >> 1);
         if (owed != 0) late_.emplace_back(v, owed);
       }
       continue;
@@ -257,7 +258,7 @@ template <class T>
 DistanceTable::Run DistanceTable::search(std::vector<T*>& tiles, CellId c,
                                          const Deadline* deadline) const {
   const GridMoves& moves = *moves_;
-  const bool canonical = moves.connectivity() == 8;
+  const bool canonical = moves.connectivity() == 8 && !moves.directed();
   const std::uint32_t want = c == kNoCell ? 0 : moves.slot(c);
   for (std::uint32_t budget = 0;; ++budget) {
     if (c != kNoCell) {
@@ -288,8 +289,10 @@ DistanceTable::Run DistanceTable::search(std::vector<T*>& tiles, CellId c,
     if (t->expanded >> k & 1) continue;  // a stale entry
     t->expanded |= std::uint64_t(1) << k;
     ++expanded_;
-    std::uint32_t next = std::uint32_t(moves.mask(u)) >> 1;
-    // 4-connected paths must turn where no diagonal does it for them: no
+    // Backwards from the goal: the cells that may move into u.
+    std::uint32_t next = std::uint32_t(moves.reverse_mask(u)) >> 1;
+    // 4-connected paths must turn where no diagonal does it for them, and
+    // one-way corridors break the symmetry canonical orders rely on: no
     // pruning there.
     if (canonical) next &= kCanonical.of(t->entered[k], moves.blocked_around(u) >> 1);
     relax(tiles, u, t->value[k], next);

@@ -21,7 +21,9 @@
 // last-in-first-out list (deeper nodes first among equal keys). On the
 // 8-connected grid it expands only canonical successors (diagonals before
 // orthogonal moves, Sturtevant and Rabin, IJCAI 2016): about two per cell
-// instead of eight.
+// instead of eight. With one-way corridors (grid_moves.hpp) the moves are
+// directed: the search follows them backwards (GridMoves::reverse_mask)
+// and expands every successor.
 //
 // Storage is sparse while the search runs: the map is cut into 8 x 8 tiles, and a tile's values
 // (uint16, or uint32 once a distance may not fit), entering moves and

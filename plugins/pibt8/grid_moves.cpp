@@ -1,18 +1,21 @@
 #include "grid_moves.hpp"
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 namespace taut::pibt8 {
 
-GridMoves::GridMoves(const Grid& grid, int connectivity)
+GridMoves::GridMoves(const Grid& grid, int connectivity, Lanes lanes)
     : width_(grid.width()),
       height_(grid.height()),
       connectivity_(connectivity),
-      cells_(grid.size() * 8),
+      cells_(grid.size() * 10),
       size_(grid.size()),
       mask_(cells_.at<std::uint16_t>(0)),
       blocked_(cells_.at<std::uint16_t>(grid.size() * 2)),
-      slot_(cells_.at<std::uint32_t>(grid.size() * 4)) {
+      slot_(cells_.at<std::uint32_t>(grid.size() * 4)),
+      reverse_(cells_.at<std::uint16_t>(grid.size() * 8)) {
   const std::size_t tile_columns = (std::size_t(width_) + 7) / 8;
   tiles_ = tile_columns * ((std::size_t(height_) + 7) / 8);
   for (int y = 0, c = 0; y < height_; ++y)
@@ -56,6 +59,69 @@ GridMoves::GridMoves(const Grid& grid, int connectivity)
       blocked_[base + std::size_t(x)] = around;
       mask_[base + std::size_t(x)] = legal[around >> 1];
     }
+  }
+  if (lanes.on()) cut_corridors(grid, lanes);
+  // The reverse masks: bit m of u iff the cell one move m away may move
+  // into u (its move opposite to m is legal).
+  for (CellId u = 0; u < CellId(size_); ++u) {
+    if (!grid.free(u)) continue;
+    std::uint16_t bits = 1;
+    for (int m = 1; m < kMoveCount; ++m) {
+      if (blocked_[u] >> m & 1u) continue;
+      if (mask_[target(u, m)] >> opposite_move(m) & 1u) bits |= std::uint16_t(1u << m);
+    }
+    reverse_[u] = bits;
+  }
+  if (directed_) find_cut_off();
+}
+
+void GridMoves::cut_corridors(const Grid& grid, Lanes lanes) {
+  for (CellId c = 0; c < CellId(size_); ++c) {
+    if (mask_[c] == 0) continue;  // blocked
+    for (int m = 1; m <= 4; ++m)
+      if ((mask_[c] >> m & 1u) &&
+          against_lane(grid, lanes, x_of(c), y_of(c), kMoves[m].dx, kMoves[m].dy)) {
+        mask_[c] = std::uint16_t(mask_[c] & ~(1u << m));
+        directed_ = true;
+      }
+  }
+}
+
+void GridMoves::find_cut_off() {
+  // Each connected component (moves either way) must be strongly connected:
+  // every cell reached from its first cell forwards and backwards.
+  std::vector<std::uint8_t> seen(size_, 0);  // bit 0: component, 1: forward, 2: backward
+  std::vector<CellId> stack, members;
+  // Floods from `from` along mask (forward), reverse_mask (backward) or
+  // both (either), marking `bit`.
+  const auto flood = [&](CellId from, std::uint8_t bit, bool forward, bool either) {
+    stack.assign(1, from);
+    seen[std::size_t(from)] |= bit;
+    while (!stack.empty()) {
+      const CellId u = stack.back();
+      stack.pop_back();
+      if (either) members.push_back(u);
+      const std::uint32_t bits =
+          either ? std::uint32_t(mask_[u] | reverse_[u]) : forward ? mask_[u] : reverse_[u];
+      for (std::uint32_t b = bits & ~1u; b != 0; b &= b - 1) {
+        const int m = __builtin_ctz(b);
+        const CellId v = target(u, m);
+        if (seen[std::size_t(v)] & bit) continue;
+        seen[std::size_t(v)] |= bit;
+        stack.push_back(v);
+      }
+    }
+  };
+  for (CellId c = 0; c < CellId(size_); ++c) {
+    if (mask_[c] == 0 || (seen[std::size_t(c)] & 1u)) continue;
+    members.clear();
+    flood(c, 1, true, true);
+    flood(c, 2, true, false);
+    flood(c, 4, false, false);
+    for (const CellId m : members)
+      if ((seen[std::size_t(m)] & 6u) != 6u) {
+        if (cut_off_ == kNoCell || m < cut_off_) cut_off_ = m;
+      }
   }
 }
 

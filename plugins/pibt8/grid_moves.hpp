@@ -5,12 +5,17 @@
 // The hot loops of the distance tables and of PIBT read these masks instead
 // of testing the grid, so they need no bounds checks.
 // The slots of tiled storage are here too (distance_table.hpp).
+//
+// One-way corridors (taut/core/lanes.hpp): moves against a corridor's band
+// are dropped. The moves are then directed, so the distance tables search
+// backwards along reverse_mask().
 #include <array>
 #include <cstdint>
 #include <vector>
 
 #include "huge_buffer.hpp"
 #include "taut/core/grid.hpp"
+#include "taut/core/lanes.hpp"
 #include "taut/core/moves.hpp"
 
 namespace taut::pibt8 {
@@ -29,7 +34,7 @@ inline int move_index(int dx, int dy) {
 class GridMoves {
  public:
   GridMoves() = default;
-  GridMoves(const Grid& grid, int connectivity);
+  GridMoves(const Grid& grid, int connectivity, Lanes lanes = {});
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -39,6 +44,14 @@ class GridMoves {
   int x_of(CellId c) const { return c % width_; }
   int y_of(CellId c) const { return c / width_; }
   std::uint16_t mask(CellId c) const { return mask_[c]; }
+  // Bit m set iff the cell one move m away may move into c (the reverse
+  // moves of mask; the same as mask() without lanes).
+  std::uint16_t reverse_mask(CellId c) const { return reverse_[c]; }
+  // True iff some move is legal one way only (lanes cut a corridor).
+  bool directed() const { return directed_; }
+  // With lanes, a free cell that cannot reach, or be reached from, every
+  // cell of its connected component (the lanes cut the map), else kNoCell.
+  CellId cut_off() const { return cut_off_; }
   // Bit m set iff the cell one move m away is blocked or off the map.
   std::uint16_t blocked_around(CellId c) const { return blocked_[c]; }
   // The cell that move m leads to from c (only meaningful if legal).
@@ -53,14 +66,27 @@ class GridMoves {
   int width_ = 0;
   int height_ = 0;
   int connectivity_ = 8;
+  bool directed_ = false;
+  CellId cut_off_ = kNoCell;
   std::array<int, kMoveCount> delta_{};
-  // mask, blocked and slot by cell, in one block (huge_buffer.hpp).
+  // mask, blocked, slot and reverse mask by cell, in one block
+  // (huge_buffer.hpp).
   HugeBuffer cells_;
   std::size_t size_ = 0;
   std::uint16_t* mask_ = nullptr;
   std::uint16_t* blocked_ = nullptr;
   std::uint32_t* slot_ = nullptr;
+  std::uint16_t* reverse_ = nullptr;
   std::size_t tiles_ = 0;
+
+  void cut_corridors(const Grid& grid, Lanes lanes);
+  void find_cut_off();
 };
+
+// The move opposite to m (stay for stay).
+inline int opposite_move(int m) {
+  static constexpr std::array<std::int8_t, kMoveCount> table{0, 3, 4, 1, 2, 7, 8, 5, 6};
+  return table[m];
+}
 
 }  // namespace taut::pibt8

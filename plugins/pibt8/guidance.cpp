@@ -8,8 +8,6 @@
 namespace taut::pibt8 {
 
 namespace {
-// kMoves index of the opposite move.
-constexpr std::array<int, kMoveCount> kOpposite{0, 3, 4, 1, 2, 7, 8, 5, 6};
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 // Path cells around the agent's position that h() looks at.
 constexpr int kBehind = 2, kAhead = 4;
@@ -256,7 +254,7 @@ void Guidance::search(CellId start, CellId goal, const DistanceTable& table, Gui
       if (hv == DistanceTable::kUnreachable) continue;
       // The contraflow pairs and the vertex load this path would add.
       const std::uint32_t same = flow_[std::size_t(u) * 8 + std::size_t(m - 1)];
-      const std::uint32_t opposite = flow_[std::size_t(v) * 8 + std::size_t(kOpposite[m] - 1)];
+      const std::uint32_t opposite = flow_[std::size_t(v) * 8 + std::size_t(opposite_move(m) - 1)];
       const std::uint32_t cost =
           move_cost(m) + lane_cost(u, m) + (crowd_.empty() ? 0u : crowd_[v]) +
           std::min(penalty_cap_, contra_cost_ * (same + 1) * opposite + vertex_cost_ * through_[v]);
@@ -278,7 +276,7 @@ void Guidance::search(CellId start, CellId goal, const DistanceTable& table, Gui
     return;
   }
   g.cells.clear();
-  for (CellId v = goal; v != start; v = moves_->target(v, kOpposite[parent_[v]]))
+  for (CellId v = goal; v != start; v = moves_->target(v, opposite_move(parent_[v])))
     g.cells.push_back(v);
   g.cells.push_back(start);
   std::reverse(g.cells.begin(), g.cells.end());

@@ -136,6 +136,7 @@ Status Pibt8Generator::configure(const Params& params) {
   const std::int64_t columns = params.get_int("lane_columns", options_.guide.lane_columns);
   if (columns < 1 || columns > 1000000) params.fail("lane_columns", "must be in 1 .. 1000000");
   options_.guide.lane_columns = int(columns);
+  options_.one_way_corridors = params.get_bool("one_way_corridors", options_.one_way_corridors);
   options_.guide.crowd = params.get_double("guidance_crowd", options_.guide.crowd);
   if (!(options_.guide.crowd >= 0.0 && options_.guide.crowd <= 1000.0))
     params.fail("guidance_crowd", "must be in [0, 1000]");
@@ -161,7 +162,17 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, int connectivity,
   const Grid& grid = problem.grid;
   const Query& query = problem.query;
   const auto t0 = std::chrono::steady_clock::now();
-  cache_.attach(grid, connectivity);
+  const Lanes lanes = options_.one_way_corridors
+                          ? Lanes{options_.guide.lane_rows, options_.guide.lane_columns}
+                          : Lanes{};
+  cache_.attach(grid, connectivity, lanes);
+  if (const CellId cut = cache_.moves().cut_off(); cut != kNoCell)
+    return Status::error(Code::InputError,
+                         "one_way_corridors with lane_rows = " + std::to_string(lanes.rows) +
+                             ", lane_columns = " + std::to_string(lanes.columns) +
+                             " cut the map: cell " + cell_text(grid, cut) +
+                             " cannot reach, or be reached from, the rest of its region "
+                             "(a one-wide dead end, or lanes out of step with the aisles)");
   cache_.begin_query();
   // Refuse up front what cannot fit: every table of this query may have to
   // be searched in full.

@@ -52,6 +52,9 @@ struct Pibt8Options {
   // windowed queries (horizon > 0); one-shot queries ignore it.
   bool guidance = false;
   GuidanceOptions guide;
+  // One-way corridors (grid_moves.hpp) in bands of guide.lane_rows rows and
+  // guide.lane_columns columns: moves against them are not legal at all.
+  bool one_way_corridors = false;
   // Only for tests: false drops the disk-safe rule (vertex and swap checks
   // only), which is not collision-free for disks. Not a parameter.
   bool disk_rule = true;

@@ -201,6 +201,7 @@ SippResult SippPlanner::plan(const SippQuery& query, const Deadline& deadline) {
         const Move mv = kMoves[mi];
         const int x = grid_.x_of(n.cell), y = grid_.y_of(n.cell);
         if (!move_allowed(grid_, x, y, mv.dx, mv.dy)) continue;
+        if (against_lane(grid_, options_.lanes, x, y, mv.dx, mv.dy)) continue;
         const CellId c2 = grid_.id(x + mv.dx, y + mv.dy);
         if (query.allowed && !(*query.allowed)[c2]) continue;
         const double d = (mv.dx != 0 && mv.dy != 0) ? options_.diagonal_duration : 1.0;

@@ -22,6 +22,7 @@
 #include "safe_intervals.hpp"
 #include "taut/core/deadline.hpp"
 #include "taut/core/grid.hpp"
+#include "taut/core/lanes.hpp"
 
 namespace taut::sipp {
 
@@ -31,6 +32,7 @@ struct SippOptions {
   int max_expansions = 4000;
   double max_wait = 64.0;  // longest wait considered before one move
   double margin = 0.0;  // extra clearance kept from other agents
+  Lanes lanes;          // one-way corridors (taut/core/lanes.hpp); none by default
 };
 
 struct SippGoal {

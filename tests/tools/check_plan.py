@@ -1,12 +1,16 @@
 #!/usr/bin/env python3
 """An independent exact checker for taut plan files (shares no code with taut).
 
-Usage: check_plan.py PLAN.json MAP.map [--require-goals]
+Usage: check_plan.py PLAN.json MAP.map [--require-goals] [--lanes ROWS COLUMNS]
 
 Agents are open disks; two collide iff at some real time their centres are
 closer than r_i + r_j - 1e-6; an agent hits the map iff its disk overlaps a
 blocked cell or leaves the map. Trajectories are piecewise linear; an agent
 sits at its first waypoint before it and at its last one forever after.
+With --lanes, no agent may move along a one-wide corridor (a free cell whose
+two neighbours across it are blocked) against its band: rows in bands of ROWS,
+eastbound first then westbound; columns in bands of COLUMNS, southbound (y
+growing) first then northbound.
 Exit 0 if the plan is valid, 1 if not (problems are printed), 2 on bad input.
 """
 import json
@@ -93,6 +97,29 @@ def pair_min_distance(a, b, t0, t1):
     return best
 
 
+def lane_problem(p, q, w, h, blocked, rows, columns):
+    """The first corridor cell the segment p-q runs through against its band."""
+    def free(x, y):
+        return 0 <= x < w and 0 <= y < h and (x, y) not in blocked
+
+    dx, dy = q[0] - p[0], q[1] - p[1]
+    if abs(dx) > TOL and abs(dy) < 0.5:  # along a row
+        y = round((p[1] + q[1]) / 2)
+        eastbound = (y // rows) % 2 == 0
+        if (dx > 0) != eastbound:
+            for x in range(round(min(p[0], q[0])), round(max(p[0], q[0])) + 1):
+                if free(x, y) and not free(x, y - 1) and not free(x, y + 1):
+                    return (x, y)
+    if abs(dy) > TOL and abs(dx) < 0.5:  # along a column
+        x = round((p[0] + q[0]) / 2)
+        southbound = (x // columns) % 2 == 0
+        if (dy > 0) != southbound:
+            for y in range(round(min(p[1], q[1])), round(max(p[1], q[1])) + 1):
+                if free(x, y) and not free(x - 1, y) and not free(x + 1, y):
+                    return (x, y)
+    return None
+
+
 def main(argv):
     if len(argv) < 3:
         print(__doc__)
@@ -100,6 +127,14 @@ def main(argv):
     plan = json.load(open(argv[1]))
     w, h, blocked = read_map(argv[2])
     require_goals = "--require-goals" in argv
+    lanes = None
+    if "--lanes" in argv:
+        k = argv.index("--lanes")
+        try:
+            lanes = (int(argv[k + 1]), int(argv[k + 2]))
+        except (IndexError, ValueError):
+            print("--lanes needs two integers, ROWS COLUMNS")
+            return 2
     agents = plan["agents"]
     paths = [a["path"] for a in agents]
     radii = [a["radius"] for a in agents]
@@ -126,6 +161,11 @@ def main(argv):
             if hit:
                 problems.append(f"agent {i}: disk hits blocked cell {hit}")
                 break
+            if lanes:
+                against = lane_problem(p, q, w, h, blocked, *lanes)
+                if against:
+                    problems.append(f"agent {i}: moves against the lane in corridor cell {against}")
+                    break
     # Candidate pairs per unit time window from a coarse spatial hash.
     t_lo = math.floor(min(p[0][0] for p in paths))
     t_hi = math.ceil(max(p[-1][0] for p in paths))

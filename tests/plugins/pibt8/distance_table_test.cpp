@@ -101,27 +101,9 @@ TEST(Pibt8DistanceTable, EqualsReferenceOctileDijkstraOnANonSquareMap) {
 // must agree exactly, which checks the canonical pruning of successors.
 std::vector<std::uint32_t> integer_distances(const taut::Grid& g, taut::CellId goal,
                                              int connectivity = 8) {
-  std::vector<std::uint32_t> d(g.size(), DistanceTable::kUnreachable);
-  using Item = std::pair<std::uint32_t, taut::CellId>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  d[goal] = 0;
-  open.push({0, goal});
-  while (!open.empty()) {
-    const auto [dc, c] = open.top();
-    open.pop();
-    if (dc > d[c]) continue;
-    for (int m = 1; m < (connectivity == 8 ? 9 : 5); ++m) {
-      const auto [dx, dy] = taut::kMoves[m];
-      if (!taut::move_allowed(g, g.x_of(c), g.y_of(c), dx, dy)) continue;
-      const taut::CellId n = g.id(g.x_of(c) + dx, g.y_of(c) + dy);
-      const std::uint32_t nd = dc + (dx != 0 && dy != 0 ? 41u : 29u);
-      if (nd < d[n]) {
-        d[n] = nd;
-        open.push({nd, n});
-      }
-    }
-  }
-  return d;
+  return integer_distances_to(g, goal, DistanceTable::kUnreachable, [&](int x, int y, int dx, int dy) {
+    return (connectivity == 8 || dx == 0 || dy == 0) && taut::move_allowed(g, x, y, dx, dy);
+  });
 }
 
 TEST(Pibt8DistanceTable, CanonicalSearchIsExactOnObstacleRichMaps) {

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <functional>
+#include <queue>
 #include <string>
 #include <vector>
 
@@ -38,6 +40,36 @@ inline taut::Query query_of(const taut::Grid& g,
     q.goals.push_back(g.id(sg[i].second));
   }
   return q;
+}
+
+// Textbook integer Dijkstra to `goal` with a binary heap: orthogonal moves
+// 29, diagonal 41, over the moves legal(x, y, dx, dy) allows (followed
+// backwards, so directed moves are fine); unreached cells get `unreachable`.
+template <class Legal>
+std::vector<std::uint32_t> integer_distances_to(const taut::Grid& g, taut::CellId goal,
+                                                std::uint32_t unreachable, Legal legal) {
+  std::vector<std::uint32_t> d(g.size(), unreachable);
+  using Item = std::pair<std::uint32_t, taut::CellId>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  d[goal] = 0;
+  open.push({0, goal});
+  while (!open.empty()) {
+    const auto [dc, c] = open.top();
+    open.pop();
+    if (dc > d[c]) continue;
+    for (int m = 1; m < 9; ++m) {
+      const auto [dx, dy] = taut::kMoves[m];
+      const int px = g.x_of(c) - dx, py = g.y_of(c) - dy;  // p moves by (dx, dy) into c
+      if (g.blocked(px, py) || !legal(px, py, dx, dy)) continue;
+      const taut::CellId p = g.id(px, py);
+      const std::uint32_t nd = dc + (dx != 0 && dy != 0 ? 41u : 29u);
+      if (nd < d[p]) {
+        d[p] = nd;
+        open.push({nd, p});
+      }
+    }
+  }
+  return d;
 }
 
 inline taut::ValidationReport validate_plan(const taut::Grid& g, const taut::Query& q,
