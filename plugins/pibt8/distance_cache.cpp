@@ -44,10 +44,11 @@ unsigned available_cpus() {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
-void DistanceCache::attach(const Grid& grid, int connectivity, Lanes lanes) {
+void DistanceCache::attach(const Grid& grid, int connectivity, const Lanes& lanes) {
   const std::uint64_t f =
       grid_fingerprint(grid, connectivity) ^
-      (lanes.on() ? (std::uint64_t(lanes.rows) << 40 ^ std::uint64_t(lanes.columns) << 20 ^ 1u)
+      (lanes.on() ? (std::uint64_t(std::uint32_t(lanes.rows)) << 40 ^
+                     std::uint64_t(std::uint32_t(lanes.columns)) << 20 ^ 1u)
                   : 0u);
   if (attached_ && f == fingerprint_ && moves_.width() == grid.width() &&
       moves_.height() == grid.height())

@@ -26,7 +26,7 @@ class DistanceCache {
  public:
   // Forgets every table unless `moves` describes the grid the cache was built
   // on (same size, connectivity, lanes and fingerprint of the blocked cells).
-  void attach(const Grid& grid, int connectivity, Lanes lanes = {});
+  void attach(const Grid& grid, int connectivity, const Lanes& lanes = {});
   const GridMoves& moves() const { return moves_; }
 
   // Starts a query: tables fetched from now on count as in use.

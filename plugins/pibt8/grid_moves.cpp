@@ -6,7 +6,7 @@
 
 namespace taut::pibt8 {
 
-GridMoves::GridMoves(const Grid& grid, int connectivity, Lanes lanes)
+GridMoves::GridMoves(const Grid& grid, int connectivity, const Lanes& lanes)
     : width_(grid.width()),
       height_(grid.height()),
       connectivity_(connectivity),
@@ -75,7 +75,7 @@ GridMoves::GridMoves(const Grid& grid, int connectivity, Lanes lanes)
   if (directed_) find_cut_off();
 }
 
-void GridMoves::cut_corridors(const Grid& grid, Lanes lanes) {
+void GridMoves::cut_corridors(const Grid& grid, const Lanes& lanes) {
   for (CellId c = 0; c < CellId(size_); ++c) {
     if (mask_[c] == 0) continue;  // blocked
     for (int m = 1; m <= 4; ++m)

@@ -34,7 +34,7 @@ inline int move_index(int dx, int dy) {
 class GridMoves {
  public:
   GridMoves() = default;
-  GridMoves(const Grid& grid, int connectivity, Lanes lanes = {});
+  GridMoves(const Grid& grid, int connectivity, const Lanes& lanes = {});
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -79,7 +79,7 @@ class GridMoves {
   std::uint16_t* reverse_ = nullptr;
   std::size_t tiles_ = 0;
 
-  void cut_corridors(const Grid& grid, Lanes lanes);
+  void cut_corridors(const Grid& grid, const Lanes& lanes);
   void find_cut_off();
 };
 

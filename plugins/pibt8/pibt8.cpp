@@ -131,11 +131,16 @@ Status Pibt8Generator::configure(const Params& params) {
   if (!(options_.guide.one_way >= 0.0 && options_.guide.one_way <= 1000.0))
     params.fail("guidance_one_way", "must be in [0, 1000]");
   const std::int64_t rows = params.get_int("lane_rows", options_.guide.lane_rows);
-  if (rows < 1 || rows > 1000000) params.fail("lane_rows", "must be in 1 .. 1000000");
+  if (rows < 0 || rows > 1000000)
+    params.fail("lane_rows", "must be in 0 .. 1000000 (0: corridor by corridor)");
   options_.guide.lane_rows = int(rows);
   const std::int64_t columns = params.get_int("lane_columns", options_.guide.lane_columns);
-  if (columns < 1 || columns > 1000000) params.fail("lane_columns", "must be in 1 .. 1000000");
+  if (columns < 0 || columns > 1000000)
+    params.fail("lane_columns", "must be in 0 .. 1000000 (0: corridor by corridor)");
   options_.guide.lane_columns = int(columns);
+  if (options_.guide.one_way > 0.0 && (rows == 0 || columns == 0))
+    params.fail(rows == 0 ? "lane_rows" : "lane_columns",
+                "0 (corridor by corridor) is for one_way_corridors; guidance_one_way needs bands");
   options_.one_way_corridors = params.get_bool("one_way_corridors", options_.one_way_corridors);
   options_.guide.crowd = params.get_double("guidance_crowd", options_.guide.crowd);
   if (!(options_.guide.crowd >= 0.0 && options_.guide.crowd <= 1000.0))
@@ -162,14 +167,19 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, int connectivity,
   const Grid& grid = problem.grid;
   const Query& query = problem.query;
   const auto t0 = std::chrono::steady_clock::now();
-  const Lanes lanes = options_.one_way_corridors
-                          ? Lanes{options_.guide.lane_rows, options_.guide.lane_columns}
-                          : Lanes{};
+  Lanes lanes;
+  if (options_.one_way_corridors) {
+    const auto band = [](int n) { return n > 0 ? n : Lanes::kAlternate; };
+    lanes.rows = band(options_.guide.lane_rows);
+    lanes.columns = band(options_.guide.lane_columns);
+    lanes.fit(grid);
+  }
   cache_.attach(grid, connectivity, lanes);
   if (const CellId cut = cache_.moves().cut_off(); cut != kNoCell)
     return Status::error(Code::InputError,
-                         "one_way_corridors with lane_rows = " + std::to_string(lanes.rows) +
-                             ", lane_columns = " + std::to_string(lanes.columns) +
+                         "one_way_corridors with lane_rows = " +
+                             std::to_string(options_.guide.lane_rows) +
+                             ", lane_columns = " + std::to_string(options_.guide.lane_columns) +
                              " cut the map: cell " + cell_text(grid, cut) +
                              " cannot reach, or be reached from, the rest of its region "
                              "(a one-wide dead end, or lanes out of step with the aisles)");

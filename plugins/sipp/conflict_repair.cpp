@@ -24,11 +24,13 @@ ConflictRepair::ConflictRepair(const Problem& problem, const DiscretePlan& raw,
       raw_plan_(raw),
       trajs_(trajectories),
       options_(options),
+      sipp_(options.sipp),
       deadline_(deadline),
       t0_(problem.query.start_time),
       raw_paths_(problem.query.size()),
       total_budget_(deadline.within(options.total_time_budget)) {
   for (const Agent& a : problem.query.agents) radii_.push_back(a.radius);
+  sipp_.lanes.fit(problem.grid);
 }
 
 ConflictRepair::~ConflictRepair() = default;
@@ -142,7 +144,7 @@ bool ConflictRepair::replan(int agent, double contact, const Deadline& budget, R
   const std::vector<int>& rejoins = ends.rejoins;
   const bool to_end = ends.to_end;
 
-  SippPlanner planner(problem_.grid, *obstacles_, options_.sipp);
+  SippPlanner planner(problem_.grid, *obstacles_, sipp_);
   for (int s : ends.starts) {
     if (budget.expired()) break;
     SippQuery q{agent, radius(agent), rp.cell(s), rp.time(s), {}, nullptr};

@@ -96,6 +96,7 @@ class ConflictRepair {
   const DiscretePlan& raw_plan_;
   std::vector<Trajectory>& trajs_;
   const RepairOptions& options_;
+  SippOptions sipp_;  // options_.sipp with its lanes fitted to the grid
   const Deadline& deadline_;
   double t0_;
   std::vector<double> radii_;

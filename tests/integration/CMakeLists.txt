@@ -42,23 +42,22 @@ if(Python3_Interpreter_FOUND)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/independent_lifelong_guided.json)
   set(guided ${CMAKE_CURRENT_BINARY_DIR}/lifelong_guided.toml)
   add_test(NAME IndependentCheck.lifelong_guided
-           COMMAND sh -c "sed -e 's/^guidance = false/guidance = true\\nguidance_contraflow = 0.0\\nguidance_crowd = 2.0/' -e 's/^lane_columns = 4/lane_columns = 11/' configs/lifelong_warehouse.toml > '${guided}' && grep -q '^guidance_crowd = 2.0' '${guided}' && grep -q '^lane_columns = 11' '${guided}' && '${PROJECT_BINARY_DIR}/bin/taut' run --config '${guided}' --map maps/warehouse-20-40-10-2-1.map --agents 120 --tasks random --rate 3 --steps 100 -q --out '${out}' && '${PROJECT_BINARY_DIR}/bin/taut' validate '${out}' --map maps/warehouse-20-40-10-2-1.map && '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${out}' maps/warehouse-20-40-10-2-1.map --lanes 3 11"
+           COMMAND sh -c "sed 's/^guidance = false/guidance = true\\nguidance_contraflow = 0.0\\nguidance_crowd = 2.0/' configs/lifelong_warehouse.toml > '${guided}' && grep -q '^guidance_crowd = 2.0' '${guided}' && '${PROJECT_BINARY_DIR}/bin/taut' run --config '${guided}' --map maps/warehouse-20-40-10-2-1.map --agents 120 --tasks random --rate 3 --steps 100 -q --out '${out}' && '${PROJECT_BINARY_DIR}/bin/taut' validate '${out}' --map maps/warehouse-20-40-10-2-1.map && '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${out}' maps/warehouse-20-40-10-2-1.map --lanes 0 0"
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(IndependentCheck.lifelong_guided PROPERTIES TIMEOUT 600)
-  # The shipped warehouse config (one-way aisles) on warehouse-20-40-10-2-1, whose
-  # cross-aisles come every 11 columns: the independent checker also checks
-  # that no agent went against a lane...
+  # The shipped warehouse config (one-way aisles, numbered corridor by corridor)
+  # on warehouse-20-40-10-2-1, a map it was not tuned for: the independent
+  # checker also checks that no agent went against a lane...
   set(out ${CMAKE_CURRENT_BINARY_DIR}/independent_lifelong_one_way.json)
-  set(one_way ${CMAKE_CURRENT_BINARY_DIR}/lifelong_one_way.toml)
   add_test(NAME IndependentCheck.lifelong_one_way
-           COMMAND sh -c "sed 's/^lane_columns = 4/lane_columns = 11/' configs/lifelong_warehouse.toml > '${one_way}' && grep -q '^one_way_corridors = true' '${one_way}' && grep -q '^lane_columns = 11' '${one_way}' && '${PROJECT_BINARY_DIR}/bin/taut' run --config '${one_way}' --map maps/warehouse-20-40-10-2-1.map --agents 150 --tasks random --rate 3 --steps 150 -q --out '${out}' && '${PROJECT_BINARY_DIR}/bin/taut' validate '${out}' --map maps/warehouse-20-40-10-2-1.map && '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${out}' maps/warehouse-20-40-10-2-1.map --lanes 3 11"
+           COMMAND sh -c "grep -q '^one_way_corridors = true' configs/lifelong_warehouse.toml && '${PROJECT_BINARY_DIR}/bin/taut' run --config configs/lifelong_warehouse.toml --map maps/warehouse-20-40-10-2-1.map --agents 150 --tasks random --rate 3 --steps 150 -q --out '${out}' && '${PROJECT_BINARY_DIR}/bin/taut' validate '${out}' --map maps/warehouse-20-40-10-2-1.map && '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${out}' maps/warehouse-20-40-10-2-1.map --lanes 0 0"
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(IndependentCheck.lifelong_one_way PROPERTIES TIMEOUT 600)
   # ...and that check can fail: a run without lanes goes against them.
   set(out ${CMAKE_CURRENT_BINARY_DIR}/independent_lifelong_two_way.json)
   set(log ${CMAKE_CURRENT_BINARY_DIR}/independent_lifelong_two_way.txt)
   add_test(NAME IndependentCheck.lanes_check_catches_contraflow
-           COMMAND sh -c "'${PROJECT_BINARY_DIR}/bin/taut' run --map maps/warehouse-20-40-10-2-1.map --agents 150 --tasks random --rate 3 --steps 60 -q --out '${out}' || exit 2; '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${out}' maps/warehouse-20-40-10-2-1.map --lanes 3 11 > '${log}'; [ $? -eq 1 ] && grep -q 'against the lane' '${log}'"
+           COMMAND sh -c "'${PROJECT_BINARY_DIR}/bin/taut' run --map maps/warehouse-20-40-10-2-1.map --agents 150 --tasks random --rate 3 --steps 60 -q --out '${out}' || exit 2; '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${out}' maps/warehouse-20-40-10-2-1.map --lanes 0 0 > '${log}'; [ $? -eq 1 ] && grep -q 'against the lane' '${log}'"
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(IndependentCheck.lanes_check_catches_contraflow PROPERTIES TIMEOUT 600)
 endif()

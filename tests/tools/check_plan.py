@@ -10,7 +10,9 @@ sits at its first waypoint before it and at its last one forever after.
 With --lanes, no agent may move along a one-wide corridor (a free cell whose
 two neighbours across it are blocked) against its band: rows in bands of ROWS,
 eastbound first then westbound; columns in bands of COLUMNS, southbound (y
-growing) first then northbound.
+growing) first then northbound. ROWS (COLUMNS) 0: the rows holding such a
+corridor alternate in order from the top, eastbound first (columns from the
+left, southbound first).
 Exit 0 if the plan is valid, 1 if not (problems are printed), 2 on bad input.
 """
 import json
@@ -97,22 +99,49 @@ def pair_min_distance(a, b, t0, t1):
     return best
 
 
-def lane_problem(p, q, w, h, blocked, rows, columns):
-    """The first corridor cell the segment p-q runs through against its band."""
+def lane_directions(w, h, blocked, rows, columns):
+    """Per row: eastbound?; per column: southbound?"""
+    def free(x, y):
+        return 0 <= x < w and 0 <= y < h and (x, y) not in blocked
+
+    if rows > 0:
+        east = [(y // rows) % 2 == 0 for y in range(h)]
+    else:
+        east, k = [], 0
+        for y in range(h):
+            east.append(k % 2 == 0)
+            if any(free(x, y) and free(x + 1, y) and not free(x, y - 1) and not free(x, y + 1)
+                   or free(x, y) and free(x - 1, y) and not free(x, y - 1) and not free(x, y + 1)
+                   for x in range(w)):
+                k += 1
+    if columns > 0:
+        south = [(x // columns) % 2 == 0 for x in range(w)]
+    else:
+        south, k = [], 0
+        for x in range(w):
+            south.append(k % 2 == 0)
+            if any(free(x, y) and (free(x, y + 1) or free(x, y - 1)) and not free(x - 1, y)
+                   and not free(x + 1, y) for y in range(h)):
+                k += 1
+    return east, south
+
+
+def lane_problem(p, q, w, h, blocked, east, south):
+    """The first corridor cell the segment p-q runs through against its lane."""
     def free(x, y):
         return 0 <= x < w and 0 <= y < h and (x, y) not in blocked
 
     dx, dy = q[0] - p[0], q[1] - p[1]
     if abs(dx) > TOL and abs(dy) < 0.5:  # along a row
         y = round((p[1] + q[1]) / 2)
-        eastbound = (y // rows) % 2 == 0
+        eastbound = east[y]
         if (dx > 0) != eastbound:
             for x in range(round(min(p[0], q[0])), round(max(p[0], q[0])) + 1):
                 if free(x, y) and not free(x, y - 1) and not free(x, y + 1):
                     return (x, y)
     if abs(dy) > TOL and abs(dx) < 0.5:  # along a column
         x = round((p[0] + q[0]) / 2)
-        southbound = (x // columns) % 2 == 0
+        southbound = south[x]
         if (dy > 0) != southbound:
             for y in range(round(min(p[1], q[1])), round(max(p[1], q[1])) + 1):
                 if free(x, y) and not free(x - 1, y) and not free(x + 1, y):
@@ -131,10 +160,14 @@ def main(argv):
     if "--lanes" in argv:
         k = argv.index("--lanes")
         try:
-            lanes = (int(argv[k + 1]), int(argv[k + 2]))
+            rows, columns = int(argv[k + 1]), int(argv[k + 2])
         except (IndexError, ValueError):
             print("--lanes needs two integers, ROWS COLUMNS")
             return 2
+        if rows < 0 or columns < 0:
+            print("--lanes: ROWS and COLUMNS must be >= 0")
+            return 2
+        lanes = lane_directions(w, h, blocked, rows, columns)
     agents = plan["agents"]
     paths = [a["path"] for a in agents]
     radii = [a["radius"] for a in agents]

@@ -29,35 +29,69 @@ const taut::Grid& warehouse() {  // 321 x 123, one-wide aisles
 
 // True iff the orthogonal move (dx, dy) from (x, y) runs along a one-wide
 // corridor (at either end) against its band.
-bool against_band(const taut::Grid& g, Lanes lanes, int x, int y, int dx, int dy) {
+// (Lanes' directions by row and column are checked on their own below.)
+bool against_band(const taut::Grid& g, const Lanes& lanes, int x, int y, int dx, int dy) {
   if (dx != 0 && dy != 0) return false;
   if (dy == 0) {
     const auto corridor = [&](int cx) { return g.blocked(cx, y - 1) && g.blocked(cx, y + 1); };
-    const bool eastbound = (y / lanes.rows) % 2 == 0;
-    return (corridor(x) || corridor(x + dx)) && (dx > 0) != eastbound;
+    return (corridor(x) || corridor(x + dx)) && (dx > 0) != lanes.eastbound(y);
   }
   const auto corridor = [&](int cy) { return g.blocked(x - 1, cy) && g.blocked(x + 1, cy); };
-  const bool southbound = (x / lanes.columns) % 2 == 0;
-  return (corridor(y) || corridor(y + dy)) && (dy > 0) != southbound;
+  return (corridor(y) || corridor(y + dy)) && (dy > 0) != lanes.southbound(x);
 }
 
-bool legal(const taut::Grid& g, Lanes lanes, int connectivity, int x, int y, int dx, int dy) {
+// Lanes that alternate corridor by corridor, fitted to g.
+Lanes alternating(const taut::Grid& g) {
+  Lanes lanes{Lanes::kAlternate, Lanes::kAlternate};
+  lanes.fit(g);
+  return lanes;
+}
+
+bool legal(const taut::Grid& g, const Lanes& lanes, int connectivity, int x, int y, int dx, int dy) {
   if (connectivity == 4 && dx != 0 && dy != 0) return false;
   return taut::move_allowed(g, x, y, dx, dy) && !against_band(g, lanes, x, y, dx, dy);
 }
 
 // Integer Dijkstra to `goal` over the directed moves.
-std::vector<std::uint32_t> directed_distances(const taut::Grid& g, Lanes lanes, int connectivity,
+std::vector<std::uint32_t> directed_distances(const taut::Grid& g, const Lanes& lanes, int connectivity,
                                               CellId goal) {
   return integer_distances_to(g, goal, DistanceTable::kUnreachable, [&](int x, int y, int dx, int dy) {
     return legal(g, lanes, connectivity, x, y, dx, dy);
   });
 }
 
+TEST(Pibt8OneWayCorridors, BandsAndAlternatingCorridorsGiveTheDirections) {
+  const taut::Grid& g = warehouse();
+  const Lanes bands{3, 11};
+  for (int y = 0; y < g.height(); ++y) EXPECT_EQ(bands.eastbound(y), (y / 3) % 2 == 0);
+  for (int x = 0; x < g.width(); ++x) EXPECT_EQ(bands.southbound(x), (x / 11) % 2 == 0);
+  // Corridor by corridor: the rows holding a one-wide east-west corridor,
+  // top to bottom, alternate from eastbound; columns from southbound.
+  const Lanes alt = alternating(g);
+  std::vector<int> rows, columns;
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x + 1 < g.width(); ++x)
+      if (g.free(x, y) && g.free(x + 1, y) && g.blocked(x, y - 1) && g.blocked(x, y + 1)) {
+        rows.push_back(y);
+        break;
+      }
+  for (int x = 0; x < g.width(); ++x)
+    for (int y = 0; y + 1 < g.height(); ++y)
+      if (g.free(x, y) && g.free(x, y + 1) && g.blocked(x - 1, y) && g.blocked(x + 1, y)) {
+        columns.push_back(x);
+        break;
+      }
+  ASSERT_GT(rows.size(), 30u);
+  ASSERT_GT(columns.size(), 10u);
+  for (std::size_t k = 0; k < rows.size(); ++k) EXPECT_EQ(alt.eastbound(rows[k]), k % 2 == 0);
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    EXPECT_EQ(alt.southbound(columns[k]), k % 2 == 0) << "column " << columns[k];
+}
+
 TEST(Pibt8OneWayCorridors, TheMovesDroppedAreExactlyThoseAgainstACorridorsBand) {
   const taut::Grid& g = warehouse();
   ASSERT_NE(g.width(), g.height());
-  for (const Lanes lanes : {Lanes{1, 1}, Lanes{3, 11}})
+  for (const Lanes& lanes : {Lanes{1, 1}, Lanes{3, 11}, alternating(g)})
     for (int connectivity : {8, 4}) {
       const GridMoves moves(g, connectivity, lanes);
       EXPECT_TRUE(moves.directed());
@@ -91,7 +125,7 @@ TEST(Pibt8OneWayCorridors, TheMovesDroppedAreExactlyThoseAgainstACorridorsBand) 
 TEST(Pibt8OneWayCorridors, DistanceTablesFollowTheDirectedMovesExactly) {
   const taut::Grid& g = warehouse();
   const taut::Query q = taut::random_query(g, 6, 0.35, 23, 8);
-  for (const Lanes lanes : {Lanes{1, 1}, Lanes{3, 11}})
+  for (const Lanes& lanes : {Lanes{1, 1}, Lanes{3, 11}, alternating(g)})
     for (int connectivity : {8, 4}) {
       const GridMoves moves(g, connectivity, lanes);
       ASSERT_EQ(moves.cut_off(), taut::kNoCell);
@@ -138,7 +172,7 @@ TEST(Pibt8OneWayCorridors, LanesThatCutTheMapAreRefused) {
 }
 
 // Every move of every agent in `plan` is legal under the lanes.
-void expect_with_the_lanes(const taut::Grid& g, Lanes lanes, const taut::DiscretePlan& plan) {
+void expect_with_the_lanes(const taut::Grid& g, const Lanes& lanes, const taut::DiscretePlan& plan) {
   long moved = 0;
   for (int k = 1; k <= plan.steps(); ++k)
     for (std::size_t i = 0; i < plan.configs[k].size(); ++i) {
@@ -155,34 +189,36 @@ void expect_with_the_lanes(const taut::Grid& g, Lanes lanes, const taut::Discret
 
 TEST(Pibt8OneWayCorridors, WindowedAndOneShotPlansNeverMoveAgainstALane) {
   const taut::Grid& g = warehouse();
-  const Lanes lanes{1, 1};
-  for (int connectivity : {8, 4}) {
-    taut::pibt8::Pibt8Options opt;
-    opt.one_way_corridors = true;
-    opt.guide.lane_rows = lanes.rows;
-    opt.guide.lane_columns = lanes.columns;
-    opt.connectivity = connectivity;
-    opt.search = taut::pibt8::Search::None;
-    taut::pibt8::Pibt8Generator windowed(opt);
-    taut::Query q = taut::random_query(g, 400, 0.35, 5, 8);
-    for (int w = 0; w < 20; ++w) {
-      q.horizon = 5;
+  // Bands of one row and column; 0 and 0: corridor by corridor.
+  for (const int band : {1, 0})
+    for (int connectivity : {8, 4}) {
+      const Lanes lanes = band > 0 ? Lanes{band, band} : alternating(g);
+      taut::pibt8::Pibt8Options opt;
+      opt.one_way_corridors = true;
+      opt.guide.lane_rows = band;
+      opt.guide.lane_columns = band;
+      opt.connectivity = connectivity;
+      opt.search = taut::pibt8::Search::None;
+      taut::pibt8::Pibt8Generator windowed(opt);
+      taut::Query q = taut::random_query(g, 400, 0.35, 5, 8);
+      for (int w = 0; w < 20; ++w) {
+        q.horizon = 5;
+        taut::DiscretePlan plan;
+        taut::Stats stats;
+        ASSERT_TRUE(windowed.generate({g, q}, plan, taut::Deadline::never(), stats).ok());
+        expect_valid_plan(g, q, plan, connectivity, false);
+        expect_with_the_lanes(g, lanes, plan);
+        q.starts = plan.configs.back();
+      }
+      opt.search = taut::pibt8::Search::Lacam;
+      taut::pibt8::Pibt8Generator oneshot(opt);
+      const taut::Query q1 = taut::random_query(g, 200, 0.35, 9, 8);
       taut::DiscretePlan plan;
       taut::Stats stats;
-      ASSERT_TRUE(windowed.generate({g, q}, plan, taut::Deadline::never(), stats).ok());
-      expect_valid_plan(g, q, plan, connectivity, false);
+      ASSERT_TRUE(oneshot.generate({g, q1}, plan, taut::Deadline::never(), stats).ok());
+      expect_valid_plan(g, q1, plan, connectivity, true);
       expect_with_the_lanes(g, lanes, plan);
-      q.starts = plan.configs.back();
     }
-    opt.search = taut::pibt8::Search::Lacam;
-    taut::pibt8::Pibt8Generator oneshot(opt);
-    const taut::Query q1 = taut::random_query(g, 200, 0.35, 9, 8);
-    taut::DiscretePlan plan;
-    taut::Stats stats;
-    ASSERT_TRUE(oneshot.generate({g, q1}, plan, taut::Deadline::never(), stats).ok());
-    expect_valid_plan(g, q1, plan, connectivity, true);
-    expect_with_the_lanes(g, lanes, plan);
-  }
 }
 
 }  // namespace

@@ -167,29 +167,33 @@ TEST(SippPlanner, KeepsToOneWayCorridors) {
   const auto straight = w.plan({9, 0}, 0.0, {{g.id(4, 0), kForever}});
   ASSERT_TRUE(straight.found);
   EXPECT_DOUBLE_EQ(straight.waypoints.back().t, 5.0);
-  SippOptions o;
-  o.lanes = Lanes{1, 1};
-  const auto round = w.plan({9, 0}, 0.0, {{g.id(4, 0), kForever}}, o);
-  ASSERT_TRUE(round.found);
-  EXPECT_GE(round.waypoints.back().t, 20.0);
-  bool row3 = false;
-  for (std::size_t k = 0; k + 1 < round.waypoints.size(); ++k) {
-    const Waypoint &a = round.waypoints[k], &b = round.waypoints[k + 1];
-    const int x = int(std::lround(a.x)), y = int(std::lround(a.y));
-    const int dx = int(std::lround(b.x)) - x, dy = int(std::lround(b.y)) - y;
-    EXPECT_FALSE(dx < 0 && y != 3 && x <= 12 && x >= 3) << "west along row " << y << " at " << x;
-    row3 |= y == 3 && dx < 0;
-    EXPECT_FALSE(against_lane(g, o.lanes, x, y, dx, dy));
+  Lanes alternate{Lanes::kAlternate, Lanes::kAlternate};  // the same here: rows 0, 3, 6
+  alternate.fit(g);
+  for (const Lanes& lanes : {Lanes{1, 1}, alternate}) {
+    SippOptions o;
+    o.lanes = lanes;
+    const auto round = w.plan({9, 0}, 0.0, {{g.id(4, 0), kForever}}, o);
+    ASSERT_TRUE(round.found);
+    EXPECT_GE(round.waypoints.back().t, 20.0);
+    bool row3 = false;
+    for (std::size_t k = 0; k + 1 < round.waypoints.size(); ++k) {
+      const Waypoint &a = round.waypoints[k], &b = round.waypoints[k + 1];
+      const int x = int(std::lround(a.x)), y = int(std::lround(a.y));
+      const int dx = int(std::lround(b.x)) - x, dy = int(std::lround(b.y)) - y;
+      EXPECT_FALSE(dx < 0 && y != 3 && x <= 12 && x >= 3) << "west along row " << y << " at " << x;
+      row3 |= y == 3 && dx < 0;
+      EXPECT_FALSE(against_lane(g, o.lanes, x, y, dx, dy));
+    }
+    EXPECT_TRUE(row3);
+    // Row 3 the other way round: east goes round, west is as short as
+    // without lanes.
+    const auto east = w.plan({4, 3}, 0.0, {{g.id(9, 3), kForever}}, o);
+    ASSERT_TRUE(east.found);
+    EXPECT_GE(east.waypoints.back().t, 15.0);
+    const auto west = w.plan({9, 3}, 0.0, {{g.id(4, 3), kForever}}, o);
+    ASSERT_TRUE(west.found);
+    EXPECT_DOUBLE_EQ(west.waypoints.back().t, 5.0);
   }
-  EXPECT_TRUE(row3);
-  // Row 3 the other way round: east goes round, west is as short as
-  // without lanes.
-  const auto east = w.plan({4, 3}, 0.0, {{g.id(9, 3), kForever}}, o);
-  ASSERT_TRUE(east.found);
-  EXPECT_GE(east.waypoints.back().t, 15.0);
-  const auto west = w.plan({9, 3}, 0.0, {{g.id(4, 3), kForever}}, o);
-  ASSERT_TRUE(west.found);
-  EXPECT_DOUBLE_EQ(west.waypoints.back().t, 5.0);
 }
 
 }  // namespace

@@ -4,20 +4,67 @@
 // A corridor cell is a free cell whose two neighbours across it are blocked
 // (or off the map): for rows, the cells above and below; for columns, left
 // and right. A move along a corridor, into or out of such a cell, must go
-// the way of its band: rows are cut into bands of `rows` rows, alternately
-// eastbound (x growing; the first band) and westbound; columns into bands of
-// `columns` columns, alternately southbound (y growing; the first band) and
-// northbound. Other moves (diagonals, moves in open areas and across an
-// intersection) are free. Generators and resolvers that take lanes only
-// make moves allowed here.
+// the way of its row or column. Rows run alternately eastbound (x growing)
+// and westbound, columns alternately southbound (y growing) and northbound:
+// by bands of `rows` rows (`columns` columns), the first band eastbound
+// (southbound); or, with kAlternate, row by row among the rows that hold a
+// corridor, top to bottom, the first eastbound (columns likewise, left to
+// right, the first southbound), so any aisle pitch alternates. Other moves
+// (diagonals, moves in open areas and across an intersection) are free.
+// Generators and resolvers that take lanes only make moves allowed here.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
 #include "taut/core/grid.hpp"
 
 namespace taut {
 
 struct Lanes {
-  int rows = 0;     // rows per band; 0 (with columns 0): no lanes
-  int columns = 0;  // columns per band
-  bool on() const { return rows > 0 && columns > 0; }
+  static constexpr int kAlternate = -1;  // rows or columns: corridor by corridor
+  int rows = 0;     // rows per band, or kAlternate; 0 (with columns 0): no lanes
+  int columns = 0;  // columns per band, or kAlternate
+  // With kAlternate, by row (column): 1 if eastbound (southbound); fit() fills them.
+  std::vector<std::uint8_t> row_east, column_south;
+
+  bool on() const { return rows != 0 && columns != 0; }
+  bool eastbound(int y) const {
+    if (rows > 0) return (y / rows) % 2 == 0;
+    return y >= 0 && y < int(row_east.size()) && row_east[std::size_t(y)];
+  }
+  bool southbound(int x) const {
+    if (columns > 0) return (x / columns) % 2 == 0;
+    return x >= 0 && x < int(column_south.size()) && column_south[std::size_t(x)];
+  }
+  // Numbers the corridor rows and columns of `g` for kAlternate (a no-op
+  // for bands): a row holds a corridor if some free cell in it has both
+  // cells above and below blocked and a free cell beside it.
+  void fit(const Grid& g) {
+    if (rows == kAlternate) {
+      row_east.assign(std::size_t(g.height()), 0);
+      int k = 0;
+      for (int y = 0; y < g.height(); ++y) {
+        bool has = false;
+        for (int x = 0; x < g.width() && !has; ++x)
+          has = g.free(x, y) && g.blocked(x, y - 1) && g.blocked(x, y + 1) &&
+                (g.free(x - 1, y) || g.free(x + 1, y));
+        row_east[std::size_t(y)] = std::uint8_t(k % 2 == 0);
+        k += has;
+      }
+    }
+    if (columns == kAlternate) {
+      column_south.assign(std::size_t(g.width()), 0);
+      int k = 0;
+      for (int x = 0; x < g.width(); ++x) {
+        bool has = false;
+        for (int y = 0; y < g.height() && !has; ++y)
+          has = g.free(x, y) && g.blocked(x - 1, y) && g.blocked(x + 1, y) &&
+                (g.free(x, y - 1) || g.free(x, y + 1));
+        column_south[std::size_t(x)] = std::uint8_t(k % 2 == 0);
+        k += has;
+      }
+    }
+  }
 };
 
 // True iff the move (dx, dy) from (x, y) runs along a one-wide corridor
@@ -27,11 +74,11 @@ inline bool against_lane(const Grid& g, const Lanes& lanes, int x, int y, int dx
   if (dy == 0) {
     const bool corridor = (g.blocked(x, y - 1) && g.blocked(x, y + 1)) ||
                           (g.blocked(x + dx, y - 1) && g.blocked(x + dx, y + 1));
-    return corridor && (dx > 0) != ((y / lanes.rows) % 2 == 0);
+    return corridor && (dx > 0) != lanes.eastbound(y);
   }
   const bool corridor = (g.blocked(x - 1, y) && g.blocked(x + 1, y)) ||
                         (g.blocked(x - 1, y + dy) && g.blocked(x + 1, y + dy));
-  return corridor && (dy > 0) != ((x / lanes.columns) % 2 == 0);
+  return corridor && (dy > 0) != lanes.southbound(x);
 }
 
 }  // namespace taut
