@@ -118,10 +118,18 @@ void GridMoves::find_cut_off() {
     flood(c, 1, true, true);
     flood(c, 2, true, false);
     flood(c, 4, false, false);
-    for (const CellId m : members)
-      if ((seen[std::size_t(m)] & 6u) != 6u) {
-        if (cut_off_ == kNoCell || m < cut_off_) cut_off_ = m;
-      }
+    // The cells reached both ways form c's strongly connected part; name a
+    // cell outside it, or c itself when its part is the smaller one (c is
+    // then in the dead end).
+    std::size_t both = 0;
+    CellId outside = kNoCell;
+    for (const CellId m : members) {
+      if ((seen[std::size_t(m)] & 6u) == 6u)
+        ++both;
+      else if (outside == kNoCell || m < outside)
+        outside = m;
+    }
+    if (outside != kNoCell && cut_off_ == kNoCell) cut_off_ = 2 * both < members.size() ? c : outside;
   }
 }
 

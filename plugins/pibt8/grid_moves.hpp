@@ -49,8 +49,9 @@ class GridMoves {
   std::uint16_t reverse_mask(CellId c) const { return reverse_[c]; }
   // True iff some move is legal one way only (lanes cut a corridor).
   bool directed() const { return directed_; }
-  // With lanes, a free cell that cannot reach, or be reached from, every
-  // cell of its connected component (the lanes cut the map), else kNoCell.
+  // With lanes, a free cell that cannot reach, or be reached from, the most
+  // of its connected component (the lanes cut the map: the cell is in the
+  // part cut off), else kNoCell.
   CellId cut_off() const { return cut_off_; }
   // Bit m set iff the cell one move m away is blocked or off the map.
   std::uint16_t blocked_around(CellId c) const { return blocked_[c]; }

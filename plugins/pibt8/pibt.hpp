@@ -116,6 +116,13 @@ class Pibt {
   // The cell after `from` on a passage entered from `behind`: its exits but
   // `behind` and dead ends holding an agent at its goal; `exits` counts them.
   CellId passage_next(CellId behind, CellId from, int& exits) const;
+  std::uint32_t sides(CellId c) const;  // moves joining c to a cell, either way
+  // Is the move from `from` to the neighbouring cell `to` legal?
+  bool can_enter(CellId from, CellId to) const {
+    return moves_.mask(from) >> move_index(moves_.x_of(to) - moves_.x_of(from),
+                                           moves_.y_of(to) - moves_.y_of(from)) &
+           1u;
+  }
   void pull(int j, CellId v);  // j follows into v if legal and disk-safe
   void reset(std::size_t n);  // undoes one call's marks
   std::uint32_t distance(int i, CellId c) const { return tables_[i]->at(c); }

@@ -4,15 +4,21 @@
 
 namespace taut::pibt8 {
 
+// The passage's shape: the cells a move joins either way (with one-way
+// corridors the moves out of a cell are fewer than its open sides).
+std::uint32_t Pibt::sides(CellId c) const {
+  return std::uint32_t(moves_.mask(c) | moves_.reverse_mask(c)) & ~1u;
+}
+
 CellId Pibt::passage_next(CellId behind, CellId from, int& exits) const {
   CellId next = kNoCell;
   exits = 0;
-  for (std::uint32_t mask = moves_.mask(from) & ~1u; mask != 0; mask &= mask - 1) {
+  for (std::uint32_t mask = sides(from); mask != 0; mask &= mask - 1) {
     const CellId w = moves_.target(from, __builtin_ctz(mask));
     if (w == behind) continue;
     // A dead end holding an agent at its goal is no way out.
     const std::int32_t a = occupied_now_[w];
-    if (a >= 0 && goal_[a] == w && __builtin_popcount(moves_.mask(w) & ~1u) == 1) continue;
+    if (a >= 0 && goal_[a] == w && __builtin_popcount(sides(w)) == 1) continue;
     next = w;
     ++exits;
   }
@@ -72,12 +78,15 @@ int Pibt::find_swap_partner(int i, CellId best) const {
   const CellId u = cur_[i];
   const std::int32_t j = occupied_now_[best];
   // i wants j's cell and j wants i's: i backs away pulling j (swap_possible
-  // walks from j's cell through i's, the way i will back up).
-  if (j >= 0 && next_[j] == kNoCell && swap_required(i, j, u, best) && swap_possible(best, u))
+  // walks from j's cell through i's, the way i will back up). Only if j may
+  // move into u at all (one-way corridors).
+  if (j >= 0 && next_[j] == kNoCell && can_enter(best, u) && swap_required(i, j, u, best) &&
+      swap_possible(best, u))
     return j;
   // Clearing the way: a neighbour k that, were i one step ahead in best,
-  // would have to pass i along the passage from there.
-  for (std::uint32_t mask = moves_.mask(u) & ~1u; mask != 0; mask &= mask - 1) {
+  // would have to pass i along the passage from there; k will be pulled into
+  // u, so only the cells that may move into u.
+  for (std::uint32_t mask = moves_.reverse_mask(u) & ~1u; mask != 0; mask &= mask - 1) {
     const CellId w = moves_.target(u, __builtin_ctz(mask));
     const std::int32_t k = occupied_now_[w];
     if (k < 0 || w == best) continue;
@@ -89,8 +98,8 @@ int Pibt::find_swap_partner(int i, CellId best) const {
 void Pibt::pull(int j, CellId v) {
   if (next_[j] != kNoCell || occupied_next_[v] != -1) return;
   const CellId from = cur_[j];
+  if (!can_enter(from, v)) return;
   const int m = move_index(moves_.x_of(v) - moves_.x_of(from), moves_.y_of(v) - moves_.y_of(from));
-  if (!((moves_.mask(from) >> m) & 1u)) return;
   if (options_.disk_rule) {
     gather_neighbours(j);
     if (!disk_safe(j, m, -1, -1)) return;

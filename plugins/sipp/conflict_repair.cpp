@@ -30,7 +30,7 @@ ConflictRepair::ConflictRepair(const Problem& problem, const DiscretePlan& raw,
       raw_paths_(problem.query.size()),
       total_budget_(deadline.within(options.total_time_budget)) {
   for (const Agent& a : problem.query.agents) radii_.push_back(a.radius);
-  sipp_.lanes.fit(problem.grid);
+  sipp_.lanes.fit(problem.grid);  // once here, not per planner
 }
 
 ConflictRepair::~ConflictRepair() = default;

@@ -6,6 +6,7 @@
 #include <tuple>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 
 #include "taut/core/moves.hpp"
 
@@ -25,7 +26,9 @@ std::uint64_t state_key(CellId c, int interval) {
 }  // namespace
 
 SippPlanner::SippPlanner(const Grid& grid, const MovingObstacles& obstacles, SippOptions options)
-    : grid_(grid), obstacles_(obstacles), options_(options) {}
+    : grid_(grid), obstacles_(obstacles), options_(std::move(options)) {
+  if (options_.lanes.needs_fit()) options_.lanes.fit(grid_);
+}
 
 std::vector<Interval> SippPlanner::cell_intervals(int agent, double r, CellId c, double from,
                                                   double to) const {

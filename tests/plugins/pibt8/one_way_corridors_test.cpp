@@ -157,6 +157,17 @@ TEST(Pibt8OneWayCorridors, LanesThatCutTheMapAreRefused) {
   ASSERT_NE(moves.cut_off(), taut::kNoCell);
   EXPECT_EQ(g.y_of(moves.cut_off()), 1);
   EXPECT_EQ(GridMoves(g, 8).cut_off(), taut::kNoCell);
+  // The same with the dead end first in the map (row 0, x = 0..4, eastbound:
+  // no way in): the cell named is in the dead end, not in the room.
+  const taut::Grid first = grid_from_rows({
+      "........",
+      "@@@@@...",
+      "@@@@@...",
+  });
+  const CellId cut = GridMoves(first, 8, Lanes{1, 1}).cut_off();
+  ASSERT_NE(cut, taut::kNoCell);
+  EXPECT_EQ(first.y_of(cut), 0);
+  EXPECT_LE(first.x_of(cut), 4);
 
   taut::pibt8::Pibt8Options opt;
   opt.one_way_corridors = true;

@@ -341,6 +341,22 @@ TEST(Pibt8Params, BadValuesAreConfigErrorsNamingTheKey) {
   expect_config_error("search_mb = 0", "search_mb");
   expect_config_error("clearing = 1", "clearing");
   expect_config_error("fallback_steps = -1", "fallback_steps");
+  expect_config_error("one_way_corridors = 1", "one_way_corridors");
+  expect_config_error("lane_rows = -1", "lane_rows");
+  expect_config_error("lane_columns = -3", "lane_columns");
+  // Corridor by corridor (0) is a rule of the moves; the soft lane cost needs bands.
+  expect_config_error("guidance_one_way = 1.0\nlane_rows = 0", "lane_rows");
+  expect_config_error("guidance_one_way = 1.0\nlane_columns = 0", "lane_columns");
+}
+
+TEST(Pibt8Params, OneWayCorridorsAreRead) {
+  Pibt8Generator gen;
+  ASSERT_TRUE(gen.configure(taut::Params::from_toml(
+                                "one_way_corridors = true\nlane_rows = 0\nlane_columns = 4"))
+                  .ok());
+  EXPECT_TRUE(gen.options().one_way_corridors);
+  EXPECT_EQ(gen.options().guide.lane_rows, 0);
+  EXPECT_EQ(gen.options().guide.lane_columns, 4);
 }
 
 TEST(Pibt8Params, GoodValuesAreRead) {

@@ -167,11 +167,13 @@ TEST(SippPlanner, KeepsToOneWayCorridors) {
   const auto straight = w.plan({9, 0}, 0.0, {{g.id(4, 0), kForever}});
   ASSERT_TRUE(straight.found);
   EXPECT_DOUBLE_EQ(straight.waypoints.back().t, 5.0);
-  Lanes alternate{Lanes::kAlternate, Lanes::kAlternate};  // the same here: rows 0, 3, 6
-  alternate.fit(g);
-  for (const Lanes& lanes : {Lanes{1, 1}, alternate}) {
+  // Corridor by corridor gives the same lanes here (rows 0, 3, 6); the
+  // planner numbers them itself.
+  for (const Lanes& lanes : {Lanes{1, 1}, Lanes{Lanes::kAlternate, Lanes::kAlternate}}) {
     SippOptions o;
     o.lanes = lanes;
+    Lanes fitted = lanes;  // as the planner numbers them
+    fitted.fit(g);
     const auto round = w.plan({9, 0}, 0.0, {{g.id(4, 0), kForever}}, o);
     ASSERT_TRUE(round.found);
     EXPECT_GE(round.waypoints.back().t, 20.0);
@@ -182,7 +184,7 @@ TEST(SippPlanner, KeepsToOneWayCorridors) {
       const int dx = int(std::lround(b.x)) - x, dy = int(std::lround(b.y)) - y;
       EXPECT_FALSE(dx < 0 && y != 3 && x <= 12 && x >= 3) << "west along row " << y << " at " << x;
       row3 |= y == 3 && dx < 0;
-      EXPECT_FALSE(against_lane(g, o.lanes, x, y, dx, dy));
+      EXPECT_FALSE(against_lane(g, fitted, x, y, dx, dy));
     }
     EXPECT_TRUE(row3);
     // Row 3 the other way round: east goes round, west is as short as

@@ -36,9 +36,17 @@ struct Lanes {
     if (columns > 0) return (x / columns) % 2 == 0;
     return x >= 0 && x < int(column_south.size()) && column_south[std::size_t(x)];
   }
+  // True iff kAlternate directions are still to be numbered for a grid.
+  bool needs_fit() const {
+    return (rows == kAlternate && row_east.empty()) ||
+           (columns == kAlternate && column_south.empty());
+  }
   // Numbers the corridor rows and columns of `g` for kAlternate (a no-op
   // for bands): a row holds a corridor if some free cell in it has both
-  // cells above and below blocked and a free cell beside it.
+  // cells above and below blocked and a free cell beside it. Any such row
+  // counts (a one-wide doorway too), so on a map whose aisles are not a
+  // regular lattice two neighbouring aisles may run the same way; bands
+  // then give the directions instead.
   void fit(const Grid& g) {
     if (rows == kAlternate) {
       row_east.assign(std::size_t(g.height()), 0);
