@@ -60,7 +60,11 @@ GridMoves::GridMoves(const Grid& grid, int connectivity, const Lanes& lanes)
       mask_[base + std::size_t(x)] = legal[around >> 1];
     }
   }
-  if (lanes.on()) cut_corridors(grid, lanes);
+  if (lanes.on()) {
+    Lanes fitted = lanes;  // corridor by corridor: numbered for this grid
+    if (fitted.needs_fit()) fitted.fit(grid);
+    cut_corridors(grid, fitted);
+  }
   // The reverse masks: bit m of u iff the cell one move m away may move
   // into u (its move opposite to m is legal).
   for (CellId u = 0; u < CellId(size_); ++u) {

@@ -6,8 +6,9 @@
 // of testing the grid, so they need no bounds checks.
 // The slots of tiled storage are here too (distance_table.hpp).
 //
-// One-way corridors (taut/core/lanes.hpp): moves against a corridor's band
-// are dropped. The moves are then directed, so the distance tables search
+// One-way corridors (taut/core/lanes.hpp, numbered for the grid here when
+// they go corridor by corridor): moves against a corridor's lane are
+// dropped. The moves are then directed, so the distance tables search
 // backwards along reverse_mask().
 #include <array>
 #include <cstdint>

@@ -167,14 +167,9 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, int connectivity,
   const Grid& grid = problem.grid;
   const Query& query = problem.query;
   const auto t0 = std::chrono::steady_clock::now();
-  Lanes lanes;
-  if (options_.one_way_corridors) {
-    const auto band = [](int n) { return n > 0 ? n : Lanes::kAlternate; };
-    lanes.rows = band(options_.guide.lane_rows);
-    lanes.columns = band(options_.guide.lane_columns);
-    lanes.fit(grid);
-  }
-  cache_.attach(grid, connectivity, lanes);
+  cache_.attach(grid, connectivity,
+                Lanes::of(options_.one_way_corridors, options_.guide.lane_rows,
+                          options_.guide.lane_columns));
   if (const CellId cut = cache_.moves().cut_off(); cut != kNoCell)
     return Status::error(Code::InputError,
                          "one_way_corridors with lane_rows = " +

@@ -26,11 +26,7 @@ Status SippResolver::configure(const Params& p) {
   if (rows < 0 || rows > 1000000) p.fail("lane_rows", "must be in 0 .. 1000000 (0: corridor by corridor)");
   if (columns < 0 || columns > 1000000)
     p.fail("lane_columns", "must be in 0 .. 1000000 (0: corridor by corridor)");
-  o.sipp.lanes = Lanes{};
-  if (one_way) {
-    o.sipp.lanes.rows = rows > 0 ? int(rows) : Lanes::kAlternate;
-    o.sipp.lanes.columns = columns > 0 ? int(columns) : Lanes::kAlternate;
-  }
+  o.sipp.lanes = Lanes::of(one_way, int(rows), int(columns));
   o.sipp.diagonal_duration = p.get_double("diagonal_duration", o.sipp.diagonal_duration);
   if (!(o.sipp.diagonal_duration >= 1.0 && o.sipp.diagonal_duration <= std::sqrt(2.0) + 1e-12))
     p.fail("diagonal_duration", "must be in [1, sqrt(2)] (1 = as fast as the grid plan)");

@@ -104,25 +104,24 @@ def lane_directions(w, h, blocked, rows, columns):
     def free(x, y):
         return 0 <= x < w and 0 <= y < h and (x, y) not in blocked
 
-    if rows > 0:
-        east = [(y // rows) % 2 == 0 for y in range(h)]
-    else:
-        east, k = [], 0
-        for y in range(h):
-            east.append(k % 2 == 0)
-            if any(free(x, y) and free(x + 1, y) and not free(x, y - 1) and not free(x, y + 1)
-                   or free(x, y) and free(x - 1, y) and not free(x, y - 1) and not free(x, y + 1)
-                   for x in range(w)):
-                k += 1
-    if columns > 0:
-        south = [(x // columns) % 2 == 0 for x in range(w)]
-    else:
-        south, k = [], 0
-        for x in range(w):
-            south.append(k % 2 == 0)
-            if any(free(x, y) and (free(x, y + 1) or free(x, y - 1)) and not free(x - 1, y)
-                   and not free(x + 1, y) for y in range(h)):
-                k += 1
+    def alternate(count, corridor):
+        """True for the lines before which an even number hold a corridor."""
+        first, k = [], 0
+        for line in range(count):
+            first.append(k % 2 == 0)
+            k += corridor(line)
+        return first
+
+    def row_corridor(y):
+        return any(free(x, y) and (free(x - 1, y) or free(x + 1, y))
+                   and not free(x, y - 1) and not free(x, y + 1) for x in range(w))
+
+    def column_corridor(x):
+        return any(free(x, y) and (free(x, y - 1) or free(x, y + 1))
+                   and not free(x - 1, y) and not free(x + 1, y) for y in range(h))
+
+    east = [(y // rows) % 2 == 0 for y in range(h)] if rows > 0 else alternate(h, row_corridor)
+    south = [(x // columns) % 2 == 0 for x in range(w)] if columns > 0 else alternate(w, column_corridor)
     return east, south
 
 

@@ -48,30 +48,43 @@ struct Lanes {
   // regular lattice two neighbouring aisles may run the same way; bands
   // then give the directions instead.
   void fit(const Grid& g) {
-    if (rows == kAlternate) {
-      row_east.assign(std::size_t(g.height()), 0);
-      int k = 0;
-      for (int y = 0; y < g.height(); ++y) {
-        bool has = false;
-        for (int x = 0; x < g.width() && !has; ++x)
-          has = g.free(x, y) && g.blocked(x, y - 1) && g.blocked(x, y + 1) &&
-                (g.free(x - 1, y) || g.free(x + 1, y));
-        row_east[std::size_t(y)] = std::uint8_t(k % 2 == 0);
-        k += has;
-      }
+    if (rows == kAlternate)
+      row_east = alternate(g.height(), g.width(), [&](int y, int x) {
+        return g.free(x, y) && g.blocked(x, y - 1) && g.blocked(x, y + 1) &&
+               (g.free(x - 1, y) || g.free(x + 1, y));
+      });
+    if (columns == kAlternate)
+      column_south = alternate(g.width(), g.height(), [&](int x, int y) {
+        return g.free(x, y) && g.blocked(x - 1, y) && g.blocked(x + 1, y) &&
+               (g.free(x, y - 1) || g.free(x, y + 1));
+      });
+  }
+  // The lanes of a config: none unless `on`; a count of 0 rows (columns)
+  // means corridor by corridor.
+  static Lanes of(bool on, int rows, int columns) {
+    Lanes lanes;
+    if (!on) return lanes;
+    lanes.rows = rows > 0 ? rows : kAlternate;
+    lanes.columns = columns > 0 ? columns : kAlternate;
+    return lanes;
+  }
+
+ private:
+  // 1 for the lines (rows or columns, `count` of them, `length` cells each)
+  // before which an even number of lines hold a corridor cell.
+  template <class Corridor>
+  static std::vector<std::uint8_t> alternate(int count, int length, Corridor corridor) {
+    std::vector<std::uint8_t> first(std::size_t(count), 0);
+    int k = 0;
+    for (int line = 0; line < count; ++line) {
+      first[std::size_t(line)] = std::uint8_t(k % 2 == 0);
+      for (int cell = 0; cell < length; ++cell)
+        if (corridor(line, cell)) {
+          ++k;
+          break;
+        }
     }
-    if (columns == kAlternate) {
-      column_south.assign(std::size_t(g.width()), 0);
-      int k = 0;
-      for (int x = 0; x < g.width(); ++x) {
-        bool has = false;
-        for (int y = 0; y < g.height() && !has; ++y)
-          has = g.free(x, y) && g.blocked(x - 1, y) && g.blocked(x + 1, y) &&
-                (g.free(x, y - 1) || g.free(x, y + 1));
-        column_south[std::size_t(x)] = std::uint8_t(k % 2 == 0);
-        k += has;
-      }
-    }
+    return first;
   }
 };
 
