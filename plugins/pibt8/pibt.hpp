@@ -19,7 +19,12 @@
 //
 // Candidates (the legal moves and the stay) are ordered by their distance to
 // the goal, or by the guide paths' heuristic (guidance.hpp), ties broken by a
-// seeded random order.
+// seeded random order. With `straight`, the moves that bring the agent closer
+// come first as before, but ranked by how much longer than the shortest way
+// they make the trip (0 for every move on a shortest octile path), then by
+// the Euclidean detour |m| + |v - goal| - |u - goal|: among the many shortest
+// grid paths the agent takes the one nearest the straight line, which string
+// pulling then shortens most (the others keep PIBT's order).
 //
 // Two extensions for large disks. A disk that follows its pushed neighbour
 // into the cell that neighbour leaves sideways passes within 0.707 of it, so
@@ -65,6 +70,7 @@ struct PibtOptions {
   bool waiting = true;
   bool clearing = true;
   bool swap = true;  // false: PIBT and LaCAM as published first (ablation)
+  bool straight = false;  // shortest grid paths nearest the straight line first
 };
 
 class Pibt {
@@ -99,6 +105,10 @@ class Pibt {
   // PIBT's funcPIBT: true iff i got a cell. `waiter` is the agent that
   // pushed i if that agent may stay instead (see wait()), else -1.
   bool plan(int i, int waiter);
+  // A candidate's sort key with PibtOptions::straight (d: its distance, du:
+  // the agent's own; r: random bits for ties).
+  std::uint64_t straight_key(int i, CellId u, int m, std::uint32_t d, std::uint32_t du,
+                             std::uint64_t r) const;
   void wait(int w);
   void gather_neighbours(int i);  // agents within Chebyshev distance 2 of i
   // Is i's move safe against the fixed moves and the unplanned neighbours

@@ -109,6 +109,10 @@ Status Pibt8Generator::configure(const Params& params) {
   options_.clearing = params.get_bool("clearing", options_.clearing);
   options_.waiting = params.get_bool("waiting", options_.waiting);
   options_.swap = params.get_bool("swap", options_.swap);
+  const std::string order = params.get_string("candidate_order", options_.straight ? "straight" : "distance");
+  if (order != "distance" && order != "straight")
+    params.fail("candidate_order", "must be \"distance\" or \"straight\", not \"" + order + "\"");
+  options_.straight = order == "straight";
   options_.fallback_steps = params.get_int("fallback_steps", options_.fallback_steps);
   if (options_.fallback_steps < 0) params.fail("fallback_steps", "must be >= 0 (0: no fallback)");
   options_.guidance = params.get_bool("guidance", options_.guidance);
@@ -269,6 +273,7 @@ Status Pibt8Generator::plan(const Problem& problem, int connectivity, std::int64
   rules.waiting = options_.waiting;
   rules.clearing = options_.clearing;
   rules.swap = options_.swap;
+  rules.straight = options_.straight;
   Pibt pibt(cache_.moves(), collisions, query.goals, tables, seed, rules);
   const Priorities priorities(query.starts, tables, query.goals);
 

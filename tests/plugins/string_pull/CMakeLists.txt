@@ -36,4 +36,10 @@ if(Python3_Interpreter_FOUND)
            COMMAND sh -c "'${PROJECT_BINARY_DIR}/bin/taut' plan --config configs/exact_smooth.toml --map maps/warehouse-20-40-10-2-1.map --scen maps/warehouse-20-40-10-2-1-random-3.scen --agents 150 --radius 0.45 -q --out '${_exact_out}' && '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${_exact_out}' maps/warehouse-20-40-10-2-1.map --require-goals"
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(IndependentCheck.exact_smooth PROPERTIES TIMEOUT 600)
+  # The same with the refined grid plan (LaCAM, the refiner, straight candidates).
+  set(_refined_out ${CMAKE_CURRENT_BINARY_DIR}/exact_smooth_refined_warehouse.json)
+  add_test(NAME IndependentCheck.exact_smooth_refined
+           COMMAND sh -c "'${PROJECT_BINARY_DIR}/bin/taut' plan --config configs/exact_smooth_refined.toml --map maps/warehouse-20-40-10-2-1.map --scen maps/warehouse-20-40-10-2-1-random-3.scen --agents 100 -q --out '${_refined_out}' && '${Python3_EXECUTABLE}' tests/tools/check_plan.py '${_refined_out}' maps/warehouse-20-40-10-2-1.map --require-goals"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(IndependentCheck.exact_smooth_refined PROPERTIES TIMEOUT 600)
 endif()
