@@ -12,7 +12,9 @@
 //   BM_Exact/N/map/mode      exact mode (exact_puller.hpp) on map 0: Berlin_1_256
 //                            random-20, 1: warehouse-20-40-10-2-1 random-3; mode 3:
 //                            exact from the raw plan, 4: exact from the safety-aware
-//                            pull, 1: the paper's safety-aware pull for comparison.
+//                            pull, 5: exact from the refined plan (the generator of
+//                            configs/exact_smooth_refined.toml), 1: the paper's
+//                            safety-aware pull for comparison.
 //                            Counters as above plus passes, shortcuts tried/accepted,
 //                            smooth_over_pibt (against one PiBT-8 run on that instance)
 //
@@ -24,6 +26,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <tuple>
 
 #include "taut/core/any_angle_bound.hpp"
 #include "taut/io/instance.hpp"
@@ -71,9 +74,15 @@ struct Instance {
   bool ok = false;
 };
 
-std::shared_ptr<taut::ConfigurationGenerator> make_pibt() {
+// PiBT-8 as configs/default.toml has it, or (refined) as
+// configs/exact_smooth_refined.toml: LaCAM, then 1,000 refiner groups of up to
+// 64 agents, straight candidates.
+std::shared_ptr<taut::ConfigurationGenerator> make_pibt(bool refined = false) {
   auto g = world().registry.create<taut::ConfigurationGenerator>("pibt8");
-  (void)g->configure(taut::Params());
+  (void)g->configure(refined ? taut::Params::from_toml(
+                                   "candidate_order = \"straight\"\nsearch = \"lacam\"\nrefine = true\n"
+                                   "refine_group = 64\nrefine_iterations = 1000\nanytime_seconds = 0.0")
+                             : taut::Params());
   return g;
 }
 
@@ -89,17 +98,19 @@ std::shared_ptr<taut::Smoother> make_smoother(int mode, bool stats) {
   return s;
 }
 
-// The PiBT-8 plan for the first n agents of a map's scenario, planned once.
-const Instance& instance(int n, int map = 0) {
-  static std::map<std::pair<int, int>, Instance> cache;
-  auto it = cache.find({n, map});
+// The PiBT-8 plan (or the refined one) for the first n agents of a map's
+// scenario, planned once.
+const Instance& instance(int n, int map = 0, bool refined = false) {
+  static std::map<std::tuple<int, int, bool>, Instance> cache;
+  auto it = cache.find({n, map, refined});
   if (it != cache.end()) return it->second;
-  Instance& in = cache[{n, map}];
+  Instance& in = cache[{n, map, refined}];
   World& w = world(map);
   in.query = taut::query_from_scenario(w.grid, w.scenario, n, kRadius);
   taut::Stats stats;
   const auto t0 = Clock::now();
-  const taut::Status st = make_pibt()->generate({w.grid, in.query}, in.raw, taut::Deadline::never(), stats);
+  const taut::Status st =
+      make_pibt(refined)->generate({w.grid, in.query}, in.raw, taut::Deadline::never(), stats);
   in.pibt_ms = ms_since(t0);
   in.ok = st.ok() && in.raw.reached_goals;
   in.lower_bound = taut::AnyAngleBound(w.grid).sum(in.query);
@@ -178,8 +189,8 @@ void BM_SmoothOverPibt(benchmark::State& state) {
 
 void BM_Exact(benchmark::State& state) {
   if (!ready(state)) return;
-  const int map = int(state.range(1)), mode = int(state.range(2));
-  const Instance& in = instance(int(state.range(0)), map);
+  const int map = int(state.range(1)), mode = int(state.range(2)) == 5 ? 3 : int(state.range(2));
+  const Instance& in = instance(int(state.range(0)), map, state.range(2) == 5);
   if (!in.ok) {
     state.SkipWithError("PiBT-8 did not reach every goal");
     return;
@@ -226,12 +237,12 @@ BENCHMARK(BM_StringPull)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SmoothOverPibt)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Exact)
-    ->ArgsProduct({{100, 500, 1000}, {0}, {1, 3, 4}})
+    ->ArgsProduct({{100, 500, 1000}, {0}, {1, 3, 4, 5}})
     ->ArgNames({"agents", "map", "mode"})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK(BM_Exact)
-    ->ArgsProduct({{100, 300}, {1}, {1, 3, 4}})
+    ->ArgsProduct({{100, 300}, {1}, {1, 3, 4, 5}})
     ->ArgNames({"agents", "map", "mode"})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
