@@ -7,6 +7,10 @@
 
 TAUT_GENERATOR_CONTRACT_TESTS(Pibt8, "pibt8", "connectivity = 8")
 TAUT_GENERATOR_CONTRACT_TESTS(Pibt4, "pibt8", "connectivity = 4")
+// The generator of configs/exact_smooth_refined.toml, with fewer refiner groups.
+TAUT_GENERATOR_CONTRACT_TESTS(Pibt8Refined, "pibt8",
+                              "candidate_order = \"straight\"\nsearch = \"lacam\"\nrefine = true\n"
+                              "refine_group = 64\nrefine_iterations = 50\nanytime_seconds = 0.0")
 
 TAUT_SMOOTHER_CONTRACT_TESTS(StringPull, "string_pull", "critical_regions = true")
 TAUT_SMOOTHER_CONTRACT_TESTS(StringPullNaive, "string_pull", "critical_regions = false")
