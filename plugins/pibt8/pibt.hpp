@@ -19,12 +19,13 @@
 //
 // Candidates (the legal moves and the stay) are ordered by their distance to
 // the goal, or by the guide paths' heuristic (guidance.hpp), ties broken by a
-// seeded random order. With `straight`, the moves that bring the agent closer
-// come first as before, but ranked by how much longer than the shortest way
-// they make the trip (0 for every move on a shortest octile path), then by
-// the Euclidean detour |m| + |v - goal| - |u - goal|: among the many shortest
-// grid paths the agent takes the one nearest the straight line, which string
-// pulling then shortens most (the others keep PIBT's order).
+// seeded random order. With `straight` (and no guide paths), the moves that
+// bring the agent closer come first as before, but ranked by how much longer
+// than the shortest way they make the trip (0 for every move on a shortest
+// octile path), then by the Euclidean detour |m| + |v - goal| - |u - goal|
+// (exact ties by move index): a greedy choice among the many shortest grid
+// paths that spreads the diagonals along the way instead of taking them
+// first (the other candidates keep PIBT's order after these).
 //
 // Two extensions for large disks. A disk that follows its pushed neighbour
 // into the cell that neighbour leaves sideways passes within 0.707 of it, so
@@ -70,7 +71,7 @@ struct PibtOptions {
   bool waiting = true;
   bool clearing = true;
   bool swap = true;  // false: PIBT and LaCAM as published first (ablation)
-  bool straight = false;  // shortest grid paths nearest the straight line first
+  bool straight = false;  // least Euclidean detour first among shortest-path moves (above)
 };
 
 class Pibt {

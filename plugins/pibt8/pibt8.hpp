@@ -44,8 +44,8 @@ struct Pibt8Options {
   bool clearing = true;
   bool waiting = true;
   bool swap = true;  // PIBT's swap operation (pibt.hpp); false for ablations
-  // Candidates: shortest grid paths nearest the straight
-  // line first (PibtOptions::straight), for plans that are smoothed.
+  // Candidates: among the moves on a shortest grid path, the least Euclidean
+  // detour first (PibtOptions::straight), for plans that are smoothed.
   bool straight = false;
   // One-shot 8-connected LaCAM without a solution after this many agent
   // steps of PIBT (calls x agents) starts again with 4-connected moves

@@ -198,38 +198,54 @@ void expect_with_the_lanes(const taut::Grid& g, const Lanes& lanes, const taut::
   EXPECT_GT(moved, 0);
 }
 
-TEST(Pibt8OneWayCorridors, WindowedAndOneShotPlansNeverMoveAgainstALane) {
+// Windowed plain PIBT for 20 windows and one-shot LaCAM, with bands of
+// `band` rows and columns (0: corridor by corridor).
+void expect_plans_keep_to_the_lanes(int band, int connectivity, bool straight) {
   const taut::Grid& g = warehouse();
+  const Lanes lanes = band > 0 ? Lanes{band, band} : alternating(g);
+  taut::pibt8::Pibt8Options opt;
+  opt.one_way_corridors = true;
+  opt.guide.lane_rows = band;
+  opt.guide.lane_columns = band;
+  opt.connectivity = connectivity;
+  opt.straight = straight;
+  opt.search = taut::pibt8::Search::None;
+  taut::pibt8::Pibt8Generator windowed(opt);
+  taut::Query q = taut::random_query(g, 400, 0.35, 5, 8);
+  for (int w = 0; w < 20; ++w) {
+    q.horizon = 5;
+    taut::DiscretePlan plan;
+    taut::Stats stats;
+    ASSERT_TRUE(windowed.generate({g, q}, plan, taut::Deadline::never(), stats).ok());
+    expect_valid_plan(g, q, plan, connectivity, false);
+    expect_with_the_lanes(g, lanes, plan);
+    q.starts = plan.configs.back();
+  }
+  opt.search = taut::pibt8::Search::Lacam;
+  taut::pibt8::Pibt8Generator oneshot(opt);
+  const taut::Query q1 = taut::random_query(g, 200, 0.35, 9, 8);
+  taut::DiscretePlan plan;
+  taut::Stats stats;
+  ASSERT_TRUE(oneshot.generate({g, q1}, plan, taut::Deadline::never(), stats).ok());
+  expect_valid_plan(g, q1, plan, connectivity, true);
+  expect_with_the_lanes(g, lanes, plan);
+}
+
+TEST(Pibt8OneWayCorridors, WindowedAndOneShotPlansNeverMoveAgainstALane) {
   // Bands of one row and column; 0 and 0: corridor by corridor.
   for (const int band : {1, 0})
     for (int connectivity : {8, 4}) {
-      const Lanes lanes = band > 0 ? Lanes{band, band} : alternating(g);
-      taut::pibt8::Pibt8Options opt;
-      opt.one_way_corridors = true;
-      opt.guide.lane_rows = band;
-      opt.guide.lane_columns = band;
-      opt.connectivity = connectivity;
-      opt.search = taut::pibt8::Search::None;
-      taut::pibt8::Pibt8Generator windowed(opt);
-      taut::Query q = taut::random_query(g, 400, 0.35, 5, 8);
-      for (int w = 0; w < 20; ++w) {
-        q.horizon = 5;
-        taut::DiscretePlan plan;
-        taut::Stats stats;
-        ASSERT_TRUE(windowed.generate({g, q}, plan, taut::Deadline::never(), stats).ok());
-        expect_valid_plan(g, q, plan, connectivity, false);
-        expect_with_the_lanes(g, lanes, plan);
-        q.starts = plan.configs.back();
-      }
-      opt.search = taut::pibt8::Search::Lacam;
-      taut::pibt8::Pibt8Generator oneshot(opt);
-      const taut::Query q1 = taut::random_query(g, 200, 0.35, 9, 8);
-      taut::DiscretePlan plan;
-      taut::Stats stats;
-      ASSERT_TRUE(oneshot.generate({g, q1}, plan, taut::Deadline::never(), stats).ok());
-      expect_valid_plan(g, q1, plan, connectivity, true);
-      expect_with_the_lanes(g, lanes, plan);
+      SCOPED_TRACE("band " + std::to_string(band) + ", connectivity " + std::to_string(connectivity));
+      expect_plans_keep_to_the_lanes(band, connectivity, false);
     }
+}
+
+// candidate_order = "straight" ranks by the same directed distances.
+TEST(Pibt8OneWayCorridors, StraightCandidatesKeepToTheLanesToo) {
+  for (int connectivity : {8, 4}) {
+    SCOPED_TRACE("connectivity " + std::to_string(connectivity));
+    expect_plans_keep_to_the_lanes(0, connectivity, true);
+  }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // candidate_order = "straight" (PibtOptions::straight): among the shortest
-// grid paths an agent takes the one nearest the straight line to its goal,
-// and plans stay legal, collision-free and complete.
+// grid paths an agent takes its diagonals along the way, not first (nearer
+// the straight line to its goal), and plans stay legal, collision-free and
+// complete, with one-way corridors too.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -93,6 +94,37 @@ TEST(Pibt8StraightOrder, PlansAreLegalCollisionFreeAndComplete) {
       expect_valid_plan(g, q, plan, connectivity);
     }
   }
+}
+
+// Guide paths rank windowed candidates by their own heuristic: the order is
+// then PIBT's, whatever candidate_order says.
+TEST(Pibt8StraightOrder, GuidePathsTakePrecedence) {
+  const taut::Grid g = taut::read_movingai_map(map_path("warehouse-20-40-10-2-1.map"));
+  taut::Query q = taut::random_query(g, 150, 0.35, 3, 8);
+  q.horizon = 8;
+  std::vector<taut::DiscretePlan> plans;
+  for (bool straight : {false, true}) {
+    Pibt8Options opt;
+    opt.guidance = true;
+    opt.straight = straight;
+    opt.search = taut::pibt8::Search::None;
+    taut::DiscretePlan plan;
+    taut::Stats stats;
+    ASSERT_TRUE(Pibt8Generator(opt).generate({g, q}, plan, taut::Deadline::never(), stats).ok());
+    plans.push_back(plan);
+  }
+  EXPECT_EQ(plans[0].configs, plans[1].configs);
+  // Without guide paths the same windows differ.
+  Pibt8Options opt;
+  opt.straight = true;
+  opt.search = taut::pibt8::Search::None;
+  taut::DiscretePlan plan;
+  taut::Stats stats;
+  ASSERT_TRUE(Pibt8Generator(opt).generate({g, q}, plan, taut::Deadline::never(), stats).ok());
+  opt.straight = false;
+  taut::DiscretePlan by_distance;
+  ASSERT_TRUE(Pibt8Generator(opt).generate({g, q}, by_distance, taut::Deadline::never(), stats).ok());
+  EXPECT_NE(plan.configs, by_distance.configs);
 }
 
 TEST(Pibt8StraightOrder, IsReadFromTheConfig) {

@@ -143,20 +143,39 @@ TEST(ExactPullPlan, IsDeterministicForASeed) {
   EXPECT_EQ(a.stats.at("shortcuts_tried"), b.stats.at("shortcuts_tried"));
 }
 
-TEST(ExactPullPlan, ShippedConfigNeedsNoResolver) {
-  if (!built()) GTEST_SKIP() << "pibt8 or string_pull module not built";
+// A shipped config on random-32-32-20's first 60 agents: solved, valid, and
+// smoothed with no intersection although it has no resolver.
+taut::PipelineResult run_shipped(const char* config) {
   const taut::Grid grid = taut::read_movingai_map("maps/random-32-32-20.map");
   const taut::Query query = taut::query_from_scenario(grid, taut::read_scenario("maps/random-32-32-20-random-1.scen"),
                                                       60, 0.35);
   taut::Registry registry;
   registry.add_search_path(TAUT_PLUGIN_DIR);
-  taut::Pipeline pipeline = taut::Pipeline::from_file("configs/exact_smooth.toml", registry);
-  const taut::PipelineResult r = pipeline.run(grid, query, taut::Deadline::never());
-  ASSERT_TRUE(r.solved) << r.status.describe();
-  EXPECT_TRUE(r.validation.ok());
-  EXPECT_EQ(r.stats.at("intersections_introduced"), 0.0);
-  EXPECT_GT(r.stats.at("reduction"), 0.0);
-  EXPECT_GE(r.stats.at("passes"), 1.0);
+  taut::Pipeline pipeline = taut::Pipeline::from_file(config, registry);
+  taut::PipelineResult r = pipeline.run(grid, query, taut::Deadline::never());
+  EXPECT_TRUE(r.solved) << config << ": " << r.status.describe();
+  EXPECT_TRUE(r.validation.ok()) << config;
+  if (r.solved) {
+    EXPECT_EQ(r.stats.at("intersections_introduced"), 0.0) << config;
+    EXPECT_GT(r.stats.at("reduction"), 0.0) << config;
+    EXPECT_GE(r.stats.at("passes"), 1.0) << config;
+  }
+  return r;
+}
+
+TEST(ExactPullPlan, ShippedConfigNeedsNoResolver) {
+  if (!built()) GTEST_SKIP() << "pibt8 or string_pull module not built";
+  run_shipped("configs/exact_smooth.toml");
+}
+
+// configs/exact_smooth_refined.toml: the refiner runs its count of groups,
+// and the exact smoother needs no resolver after it.
+TEST(ExactPullPlan, RefinedConfigRefinesThenSmoothsWithoutAResolver) {
+  if (!built()) GTEST_SKIP() << "pibt8 or string_pull module not built";
+  const taut::PipelineResult r = run_shipped("configs/exact_smooth_refined.toml");
+  ASSERT_TRUE(r.solved);
+  EXPECT_EQ(r.stats.at("refine_iterations"), 1000.0);
+  EXPECT_LE(r.stats.at("raw_sum_of_costs"), r.stats.at("first_sum_of_costs"));
 }
 
 }  // namespace

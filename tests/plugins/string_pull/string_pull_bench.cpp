@@ -87,7 +87,8 @@ std::shared_ptr<taut::ConfigurationGenerator> make_pibt(bool refined = false) {
 }
 
 // Modes: 0 plain, 1 safety-aware (first failure), 2 safety-aware (farthest),
-// 3 exact from the raw plan, 4 exact from the safety-aware pull.
+// 3 exact from the raw plan, 4 exact from the safety-aware pull (BM_Exact's
+// mode 5 is mode 3 on the refined plan).
 std::shared_ptr<taut::Smoother> make_smoother(int mode, bool stats) {
   auto s = world().registry.create<taut::Smoother>("string_pull");
   std::string toml = std::string("critical_regions = ") + (mode != 0 ? "true" : "false") + "\n";
