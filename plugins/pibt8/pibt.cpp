@@ -115,16 +115,15 @@ bool Pibt::disk_safe(int i, int move, int pushed, int staying) const {
   return true;
 }
 
-std::uint64_t Pibt::straight_key(int i, CellId u, int m, std::uint32_t d, std::uint32_t du,
-                                 std::uint64_t r) const {
+std::uint64_t Pibt::straight_key(int m, std::uint32_t d, std::uint32_t du, const GoalOffset& g,
+                                 std::uint64_t r) {
   // A move closer to the goal: its extra length over the shortest way
   // (below the diagonal's cost, as the table is exact), then the Euclidean
   // detour in 1/4096 cells. Any other candidate after them, in PIBT's order.
   if (d < du) {
     const std::uint64_t extra = (is_diagonal(m) ? kDiagonalCost : kOrthogonalCost) + d - du;
-    const double gx = moves_.x_of(goal_[i]) - moves_.x_of(u), gy = moves_.y_of(goal_[i]) - moves_.y_of(u);
     const double mx = kMoves[m].dx, my = kMoves[m].dy;
-    const double detour = std::hypot(mx, my) + std::hypot(gx - mx, gy - my) - std::hypot(gx, gy);
+    const double detour = std::hypot(mx, my) + std::hypot(g.x - mx, g.y - my) - g.norm;
     const auto q = static_cast<std::uint64_t>(std::clamp(detour, 0.0, 3.9) * 4096.0);
     return (extra << 20) | (q << 4) | std::uint64_t(m);
   }
@@ -143,11 +142,17 @@ bool Pibt::plan(int i, int waiter) {
   std::uint64_t r = splitmix64(rng_);
   const bool straight = options_.straight && !guidance_;
   const std::uint32_t du = straight ? distance(i, u) : 0;
+  GoalOffset goal{};
+  if (straight) {
+    goal.x = moves_.x_of(goal_[i]) - moves_.x_of(u);
+    goal.y = moves_.y_of(goal_[i]) - moves_.y_of(u);
+    goal.norm = std::hypot(goal.x, goal.y);
+  }
   for (std::uint32_t mask = moves_.mask(u); mask != 0; mask &= mask - 1) {
     const int m = __builtin_ctz(mask);
     const CellId v = moves_.target(u, m);
     const std::uint32_t d = guidance_ ? guidance_->h(i, v, *tables_[i]) : distance(i, v);
-    const std::uint64_t key = straight ? straight_key(i, u, m, d, du, r)
+    const std::uint64_t key = straight ? straight_key(m, d, du, goal, r)
                                        : (std::uint64_t(d) << 12) | ((r & 0x7F) << 4) | std::uint64_t(m);
     r >>= 7;
     int k = count++;

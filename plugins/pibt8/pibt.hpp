@@ -106,10 +106,14 @@ class Pibt {
   // PIBT's funcPIBT: true iff i got a cell. `waiter` is the agent that
   // pushed i if that agent may stay instead (see wait()), else -1.
   bool plan(int i, int waiter);
-  // A candidate's sort key with PibtOptions::straight (d: its distance, du:
+  // The goal as seen from the agent's cell, for PibtOptions::straight.
+  struct GoalOffset {
+    double x, y, norm;
+  };
+  // The sort key of move m with PibtOptions::straight (d: its distance, du:
   // the agent's own; r: random bits for ties).
-  std::uint64_t straight_key(int i, CellId u, int m, std::uint32_t d, std::uint32_t du,
-                             std::uint64_t r) const;
+  static std::uint64_t straight_key(int m, std::uint32_t d, std::uint32_t du, const GoalOffset& g,
+                                    std::uint64_t r);
   void wait(int w);
   void gather_neighbours(int i);  // agents within Chebyshev distance 2 of i
   // Is i's move safe against the fixed moves and the unplanned neighbours
