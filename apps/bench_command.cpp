@@ -10,6 +10,7 @@
 
 #include "child_process.hpp"
 #include "commands.hpp"
+#include "config_locator.hpp"
 #include "interrupt.hpp"
 #include "progress.hpp"
 #include "results_csv.hpp"
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct BenchOptions {
-  std::string sweep_file, map, out, shard, plans_dir;
+  std::string sweep_file, map, out, shard, plans_dir, data;
   std::vector<std::string> scens, configs, merge;
   std::vector<int> agents;
   std::vector<std::uint64_t> seeds;
@@ -35,13 +36,20 @@ struct BenchOptions {
 
 int usage(const std::string& message) { return report_error(static_cast<int>(Code::UsageError), "bench: " + message); }
 
+// A sweep file's maps and scenarios are found here unless --data names a folder.
+std::string bundled_maps_dir() {
+  const std::string d = data_dir();
+  return d.empty() ? std::string("maps") : (fs::path(d) / "maps").string();
+}
+
 Sweep sweep_from(const BenchOptions& o) {
   Sweep s;
   if (!o.sweep_file.empty()) {
-    s = read_sweep_file(o.sweep_file);
+    s = read_sweep_file(o.sweep_file, o.data.empty() ? bundled_maps_dir() : o.data);
     if (!o.map.empty() || !o.scens.empty())
       throw Error(Code::UsageError, "bench: give a sweep file or --map/--scen, not both");
   } else {
+    if (!o.data.empty()) throw Error(Code::UsageError, "bench: --data applies to a sweep file, not to --map/--scen");
     if (o.map.empty() || o.scens.empty() || o.agents.empty())
       throw Error(Code::UsageError, "bench: give a sweep file, or --map M --scen S --agents N,... (see --help)");
     s.instances.push_back({o.map, o.scens, {}});
@@ -193,6 +201,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "bench", "Run a sweep of taut plan runs (maps x scenarios x agents x configs x seeds) into a CSV");
   cmd->add_option("sweep", o->sweep_file, "sweep TOML file (see configs/bench/); or use --map/--scen/--agents");
+  cmd->add_option("--data", o->data,
+                  "folder the sweep file's map and scenario paths are relative to (default: the bundled maps/)");
   cmd->add_option("--map", o->map, "MovingAI .map file");
   cmd->add_option("--scen", o->scens, "MovingAI .scen file(s) for --map")->delimiter(',');
   cmd->add_option("--agents", o->agents, "agent counts, e.g. 10,20,50")->delimiter(',');

@@ -23,7 +23,7 @@ std::string relative_to(const std::string& base_dir, const std::string& path) {
 
 class SweepReader {
  public:
-  explicit SweepReader(std::string path) : path_(std::move(path)) {
+  SweepReader(std::string path, std::string data_dir) : path_(std::move(path)), data_(std::move(data_dir)) {
     base_ = fs::path(path_).parent_path().string();
   }
 
@@ -105,8 +105,8 @@ class SweepReader {
       SweepInstance inst;
       const std::optional<std::string> map = t["map"].value<std::string>();
       if (!map) fail(t.source(), "instances: map: missing (a .map path)");
-      inst.map_path = relative_to(base_, *map);
-      for (const std::string& sc : strings(t, "scens", true)) inst.scen_paths.push_back(relative_to(base_, sc));
+      inst.map_path = relative_to(data_, *map);
+      for (const std::string& sc : strings(t, "scens", true)) inst.scen_paths.push_back(relative_to(data_, sc));
       inst.agents = positive_ints<int>(t, "agents", false, false);
       if (inst.agents.empty() && sweep.agents.empty())
         fail(t.source(), "instances: agents: missing here and in [sweep]");
@@ -116,7 +116,7 @@ class SweepReader {
   }
 
  private:
-  std::string path_, base_;
+  std::string path_, base_, data_;
 };
 
 }  // namespace
@@ -151,7 +151,9 @@ std::vector<Run> Sweep::runs() const {
   return out;
 }
 
-Sweep read_sweep_file(const std::string& path) { return SweepReader(path).read(); }
+Sweep read_sweep_file(const std::string& path, const std::string& data_dir) {
+  return SweepReader(path, data_dir).read();
+}
 
 Shard parse_shard(const std::string& text) {
   Shard s;

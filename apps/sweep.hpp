@@ -9,9 +9,9 @@
 //   time_limit = 60.0               # optional: seconds per run (else each config's own)
 //   jobs = 2                        # optional: runs at a time
 //
-//   [[instances]]                   # one per map; paths relative to this file
-//   map = "../maps/Berlin_1_256.map"
-//   scens = ["../maps/Berlin_1_256-random-20.scen"]
+//   [[instances]]                   # one per map; paths relative to the data folder
+//   map = "Berlin_1_256.map"
+//   scens = ["Berlin_1_256-random-20.scen"]
 //   agents = [100, 200]             # optional: this map's own agent counts
 //
 // or built from command-line flags. Runs are named by their key (map and
@@ -61,8 +61,10 @@ struct Sweep {
   std::vector<Run> runs() const;
 };
 
-// Throws Error(ConfigError) with file:line:col on a bad sweep file.
-Sweep read_sweep_file(const std::string& path);
+// Throws Error(ConfigError) with file:line:col on a bad sweep file. Map and
+// scenario paths are relative to `data_dir` (`taut bench --data DIR`, by
+// default the bundled maps/), config paths relative to the sweep file.
+Sweep read_sweep_file(const std::string& path, const std::string& data_dir);
 
 // A config given as a bundled name ("default") or a path ("x/my.toml",
 // relative to `base_dir` unless absolute).

@@ -283,6 +283,40 @@ TEST(BenchInput, BadSweepFilesNameFileLineAndColumn) {
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
 }
 
+// A sweep file names its maps and scenarios by file name; --data says where
+// they are (default: the bundled maps/), whatever folder the sweep file is in.
+TEST(BenchInput, ASweepNamingMapsByFileNameResolvesThemUnderTheDataFolder) {
+  taut::test_support::TempDir dir("taut_bench_data");
+  const fs::path data = dir.path() / "data";
+  fs::create_directories(data);
+  // 7 columns x 3 rows, one wall cell; two agents crossing it.
+  std::ofstream(data / "strip.map") << "type octile\nheight 3\nwidth 7\nmap\n.......\n...@...\n.......\n";
+  std::ofstream(data / "strip-random-1.scen") << "version 1\n0\tstrip.map\t7\t3\t0\t0\t6\t2\t6.8\n"
+                                                 "0\tstrip.map\t7\t3\t6\t0\t0\t2\t6.8\n";
+  const std::string sweep = dir.write("s.toml", "[sweep]\nconfigs = [\"raw\"]\nagents = [2]\n[[instances]]\n"
+                                                "map = \"strip.map\"\nscens = [\"strip-random-1.scen\"]\n");
+  const std::string csv = dir.file("r.csv");
+  CliRun r = taut("bench " + sweep + " --data " + data.string() + " --out " + csv);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::vector<Row> rows = read_csv(csv);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].at("map"), "strip");
+  EXPECT_EQ(rows[0].at("status"), "solved") << rows[0].at("message");
+  // Without --data the names are looked up in the bundled maps/, not beside the sweep file.
+  r = taut("bench " + sweep + " --dry-run");
+  EXPECT_EQ(r.code, 30) << r.output;
+  EXPECT_NE(r.output.find("maps/strip"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(": no such "), std::string::npos) << r.output;
+  const std::string bundled = dir.write("b.toml", "[sweep]\nconfigs = [\"raw\"]\nagents = [2]\n[[instances]]\n"
+                                                  "map = \"random-32-32-20.map\"\n"
+                                                  "scens = [\"random-32-32-20-random-1.scen\"]\n");
+  r = taut("bench " + bundled + " --dry-run");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("random-32-32-20-random-1 2 agents raw seed 0"), std::string::npos) << r.output;
+  // --data is for sweep files only.
+  EXPECT_EQ(taut("bench" + kInstance + " --agents 2 --data " + data.string() + " --dry-run").code, 33);
+}
+
 // The report's cells from a fixture CSV: medians and counts recomputed here.
 TEST(Report, TablesHoldTheMediansOverScenariosAndTheSolvedCounts) {
   taut::test_support::TempDir dir("taut_report");
