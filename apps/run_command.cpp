@@ -61,9 +61,7 @@ void draw_starts(const Grid& grid, std::vector<CellId>& starts, int total, std::
 
 // A lifelong run allocates and frees many same-sized distance tables (a few
 // hundred KB each): keep freed memory in the heap for the next table instead
-// of unmapping it and faulting fresh pages in (warehouse_large, 10,000
-// agents, 80 steps, one core: CPU time 16 % lower, wall time less than half
-// on a loaded machine).
+// of unmapping it and faulting fresh pages in (docs/lifelong.md, "Memory").
 void keep_freed_memory() {
   mallopt(M_MMAP_THRESHOLD, 64 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);

@@ -5,7 +5,7 @@
 // Stachniss, Burgard: "OctoMap: An Efficient Probabilistic 3D Mapping
 // Framework Based on Octrees", Autonomous Robots 34(3), 2013), with three
 // differences: every leaf's whole footprint is rasterised (a pruned leaf
-// covers many cells; projecting leaf centres loses about 2 % of occupied
+// covers many cells; projecting leaf centres loses some of the occupied
 // cells), the band is tested by voxel overlap rather than by the leaf centre,
 // and unknown space stays unknown instead of becoming free.
 //

@@ -4,8 +4,7 @@
 //
 // Why: a table's tiles are many small blocks first written during its
 // search, and on virtual machines each first touch of a 4 KB page costs
-// microseconds (a page fault): for 100 agents on a 256 x 256 map that was a
-// quarter of the generator's time. A slab backed by one huge page costs one
+// microseconds (a page fault), a large share of a small query's time. A slab backed by one huge page costs one
 // fault. Where huge pages are off, the slabs are ordinary pages and nothing
 // is lost. Freed chunks are kept for reuse (a long run's tables come and
 // go); the slabs go back to the system with the pool. Thread-safe.

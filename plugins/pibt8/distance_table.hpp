@@ -54,7 +54,7 @@ class DistanceTable {
   static constexpr std::uint16_t kNarrowUnreachable = 0xFFFFu;
   // Bytes per cell of an open search, the up-front memory estimate: the
   // values, entering moves and expanded bits (3.1), the tile pointers (0.1)
-  // and the queue (measured under 2 on the MovingAI maps).
+  // and the queue (under 2 on the maps it was sized on).
   static constexpr std::size_t kOpenBytesPerCell = 5;
 
   // Tile memory shared by the tables of one cache (it must outlive them).

@@ -4,7 +4,7 @@
 // puller of Chakravarty et al. ("A Scalable Post-Processing Pipeline for
 // Large-Scale Free-Space Multi-Agent Path Planning with PiBT", Algorithm 1),
 // with the paper's prohibition near other agents (critical waypoints and
-// regions) replaced by the exact test it approximates (DESIGN.md 2.10):
+// regions) replaced by the exact test it approximates:
 //
 // A candidate shortcut of agent i replaces its waypoints a..b by the straight
 // segment w[a] -> w[b] (a timing from stretch_timing.hpp; the ends keep their

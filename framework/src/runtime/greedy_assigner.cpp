@@ -3,9 +3,8 @@
 // each idle agent takes the nearest waiting task instead (a backlog would
 // otherwise send every agent that frees up to the oldest task, anywhere),
 // preferring cells that no other agent is heading for: a backlog piles up on
-// the cells inside a jam, and sending more agents there feeds the jam (on
-// random-64-64-20 with 50 new tasks per step for 1,000 agents, the stalled
-// agents were crowding a few shared goal cells); `backlog_nearest = false`
+// the cells inside a jam, and sending more agents there feeds the jam (the
+// stalled agents crowd a few shared goal cells); `backlog_nearest = false`
 // keeps release order then too (oldest first). With `reassign` (LoRR's rule: a task may
 // change agent until its first errand is reached), a task whose agent has
 // not reached its first errand yet moves to an idle agent that is strictly

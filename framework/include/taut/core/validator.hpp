@@ -2,7 +2,8 @@
 // The one validator every part of taut uses: exact continuous-time disk-disk
 // tests between agents, and disk-obstacle clearance against blocked cells and
 // the map border. Candidate pairs come from a spatial hash over unit time
-// windows, so 10,000 agents x hundreds of steps check in about a second.
+// windows, so the work grows with the pairs that come close, not with the
+// square of the fleet.
 #include <cstddef>
 #include <optional>
 #include <vector>
