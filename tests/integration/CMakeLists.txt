@@ -66,3 +66,9 @@ endif()
 taut_add_test(integration_bench_test SOURCES bench_cli_test.cpp
               LIBRARIES nlohmann_json::nlohmann_json taut_test_support)
 add_dependencies(integration_bench_test taut_cli)
+
+# No shipped config, README or measurement page names a folder outside the
+# repository (benchmarks are downloaded; sweeps take --data).
+add_test(NAME Docs.NoPathOutsideTheRepository
+         COMMAND sh -c "! grep -rnE '[.][.]/shared|/work/' README.md docs configs plugins maps examples --include=*.md --include=*.toml"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -317,6 +317,21 @@ TEST(BenchInput, ASweepNamingMapsByFileNameResolvesThemUnderTheDataFolder) {
   EXPECT_EQ(taut("bench" + kInstance + " --agents 2 --data " + data.string() + " --dry-run").code, 33);
 }
 
+// The shipped sweeps name their maps and scenarios under --data, never by a
+// path that leaves it (the benchmark is downloaded, not beside the repository).
+TEST(BenchInput, TheShippedSweepsLookForTheirFilesInTheDataFolder) {
+  taut::test_support::TempDir dir("taut_bench_shipped");
+  for (const char* sweep : {"configs/bench/paper.toml", "configs/bench/generator_sweep.toml"}) {
+    const CliRun r = taut(std::string("bench ") + sweep + " --data " + dir.path().string() + " --dry-run");
+    EXPECT_EQ(r.code, 30) << sweep << ": " << r.output;
+    const std::size_t at = r.output.find(": no such ");
+    ASSERT_NE(at, std::string::npos) << sweep << ": " << r.output;
+    const std::size_t from = r.output.rfind(' ', at) == std::string::npos ? 0 : r.output.rfind(' ', at) + 1;
+    const fs::path missing = r.output.substr(from, at - from);
+    EXPECT_EQ(missing.parent_path(), dir.path()) << sweep << ": " << r.output;
+  }
+}
+
 // The report's cells from a fixture CSV: medians and counts recomputed here.
 TEST(Report, TablesHoldTheMediansOverScenariosAndTheSolvedCounts) {
   taut::test_support::TempDir dir("taut_report");
