@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "taut/core/status.hpp"
+#include "lorr_2026.hpp"
 #include "text_file.hpp"
 
 namespace taut {
@@ -89,6 +90,7 @@ LorrProblem read_lorr_problem(const std::string& path) {
   p.num_tasks_reveal = field("numTasksReveal", &nlohmann::json::is_number, "a number").get<double>();
   if (!(p.num_tasks_reveal > 0.0))
     throw input_error(path, line_of_key(text, "numTasksReveal"), "numTasksReveal must be positive");
+  io_detail::read_lorr_2026_fields(j, text, path, p);
   return p;
 }
 

@@ -1,0 +1,38 @@
+#pragma once
+// The validator's check of an executed run against the floor as it changed
+// (taut/core/floor_event.hpp): after a rectangle closes at step s, until it
+// reopens, no agent's disk overlaps one of its cells, except an agent whose
+// disk overlapped that cell at time s, for at most `leave_within` steps while
+// it gets out; a broken-down agent does not move while it is down. Exact in
+// continuous time, like the validator: a piece's sub-segment against the
+// cell's square, at the agent's radius.
+#include <cstdint>
+#include <vector>
+
+#include "taut/core/floor_event.hpp"
+#include "taut/core/grid.hpp"
+#include "taut/core/trajectory.hpp"
+
+namespace taut {
+
+struct FloorViolation {
+  enum class Kind { EnteredClosed, StayedInClosed, MovedWhileDown };
+  Kind kind = Kind::EnteredClosed;
+  int agent = 0;
+  double time = 0.0;  // the start of the offending piece (clipped to the event)
+  Cell cell;          // the closed cell (EnteredClosed, StayedInClosed)
+  int event_line = 0; // the event's line in its file (0: not from a file)
+};
+
+struct FloorCheckOptions {
+  double leave_within = 30.0;  // steps an agent caught in a closing cell has to get out
+  std::size_t max_violations = 0;  // stop after this many (0: all)
+};
+
+// `events` in any order; the grid is the map at step 0.
+TAUT_API std::vector<FloorViolation> check_floor(const Grid& grid, const std::vector<Trajectory>& trajectories,
+                                                 const std::vector<double>& radii,
+                                                 const std::vector<FloorEvent>& events,
+                                                 const FloorCheckOptions& options = {});
+
+}  // namespace taut
