@@ -102,3 +102,33 @@ TEST(FloorCheck, ASmoothedDiagonalPastAClosedCornerIsCaught) {
 
 }  // namespace
 }  // namespace taut
+
+namespace taut {
+namespace {
+
+TEST(FloorChecker, WindowByWindowFindsWhatTheWholeRunDoes) {
+  // Two windows: 0..4 waits on (4, 1), 4..8 leaves late; (4, 1) closes at 2.
+  const auto whole = through({{4, 1}, {4, 1}, {4, 1}, {4, 1}, {4, 1}, {4, 1}, {4, 1}, {5, 1}, {6, 1}});
+  Trajectory first, second;
+  first.waypoints.assign(whole.waypoints.begin(), whole.waypoints.begin() + 5);
+  second.waypoints.assign(whole.waypoints.begin() + 4, whole.waypoints.end());
+  FloorCheckOptions quick;
+  quick.leave_within = 3.0;
+  FloorChecker checker(kGrid, kRadius, {block(2, 4, 1)}, quick);
+  checker.check({first}, 0.0, 4.0, false);
+  EXPECT_TRUE(checker.violations().empty());  // still within its 3 steps at 4
+  checker.check({second}, 4.0, 8.0, true);
+  ASSERT_EQ(checker.violations().size(), 1u);
+  EXPECT_EQ(checker.violations()[0].kind, FloorViolation::Kind::StayedInClosed);
+  // A window that ends before a later closure does not rest into it; the last one does.
+  const auto arrives = through({{4, 1}, {5, 1}, {6, 1}});
+  FloorChecker later(kGrid, kRadius, {block(6, 6, 1)}, quick);
+  later.check({arrives}, 0.0, 2.0, false);
+  EXPECT_TRUE(later.violations().empty());
+  FloorChecker last(kGrid, kRadius, {block(6, 6, 1)}, quick);
+  last.check({arrives}, 0.0, 2.0, true);
+  EXPECT_EQ(last.violations().size(), 1u);
+}
+
+}  // namespace
+}  // namespace taut

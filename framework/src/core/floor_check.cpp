@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_set>
 
 #include "taut/core/geometry.hpp"
 
@@ -38,84 +39,143 @@ std::vector<std::vector<Closure>> closures(const Grid& grid, std::vector<FloorEv
   return closed;
 }
 
-// Does the disk of radius r moving a -> b over [t0, t1] overlap the cell's
-// square at some time in [s0, s1]? The sub-segment over the common times.
+Vec2 along(const Waypoint& p, const Waypoint& q, double t) {
+  if (p.x == q.x && p.y == q.y) return Vec2(p.x, p.y);  // at rest (also the unbounded pieces)
+  const double u = (t - p.t) / (q.t - p.t);
+  return Vec2(p.x + (q.x - p.x) * u, p.y + (q.y - p.y) * u);
+}
+
+// Does the disk moving p -> q overlap the cell's square at some time in [s0, s1]?
 bool overlaps(const Waypoint& p, const Waypoint& q, double r, int cx, int cy, double s0, double s1) {
   const double t0 = std::max(p.t, s0), t1 = std::min(q.t, s1);
-  if (t1 < t0) return false;
-  auto at = [&](double t) {
-    if (p.x == q.x && p.y == q.y) return Vec2(p.x, p.y);  // at rest (also the unbounded end pieces)
-    const double u = q.t > p.t ? (t - p.t) / (q.t - p.t) : 0.0;
-    return Vec2(p.x + (q.x - p.x) * u, p.y + (q.y - p.y) * u);
-  };
-  return segment_cell_distance(at(t0), at(t1), cx, cy) < r - kContactTolerance;
+  if (t1 < t0 || (t1 == t0 && s1 == t1 && s1 > s0)) return false;  // [s0, s1) is half open
+  return segment_cell_distance(along(p, q, t0), along(p, q, t1), cx, cy) < r - kContactTolerance;
 }
 
-bool overlaps_at(const Trajectory& tr, double r, int cx, int cy, double t) {
-  const Vec2 p = tr.at(t);
-  return segment_cell_distance(p, p, cx, cy) < r - kContactTolerance;
-}
-
-// The pieces of a trajectory, with its resting ends as pieces to infinity.
+// The pieces of a trajectory within [t0, t1], its resting ends included.
 template <class F>
-void for_each_piece(const Trajectory& tr, F&& f) {
+void for_each_piece(const Trajectory& tr, double t0, double t1, F&& f) {
   const auto& w = tr.waypoints;
   if (w.empty()) return;
-  f(Waypoint{-kForever, w.front().x, w.front().y}, w.front());
-  for (std::size_t k = 1; k < w.size(); ++k) f(w[k - 1], w[k]);
-  f(w.back(), Waypoint{kForever, w.back().x, w.back().y});
+  const Waypoint before{-kForever, w.front().x, w.front().y}, after{kForever, w.back().x, w.back().y};
+  auto clip = [&](const Waypoint& p, const Waypoint& q) {
+    if (q.t < t0 || p.t > t1) return;
+    Waypoint a = p, b = q;
+    if (a.t < t0) a = {t0, along(p, q, t0).x(), along(p, q, t0).y()};
+    if (b.t > t1) b = {t1, along(p, q, t1).x(), along(p, q, t1).y()};
+    f(a, b);
+  };
+  clip(before, w.front());
+  for (std::size_t k = 1; k < w.size(); ++k) clip(w[k - 1], w[k]);
+  clip(w.back(), after);
 }
 
+std::uint64_t key(std::size_t agent, CellId cell) { return (std::uint64_t(agent) << 32) | std::uint32_t(cell); }
+
 }  // namespace
+
+struct FloorChecker::Impl {
+  const Grid& grid;
+  std::vector<double> radii;
+  std::vector<FloorEvent> fails;
+  FloorCheckOptions options;
+  std::vector<std::vector<Closure>> closed;
+  std::vector<double> starts;              // distinct closing times
+  std::unordered_set<std::uint64_t> caught;  // (agent, cell) inside its cell when it closed
+  std::vector<std::uint8_t> reported;      // one violation an agent: its first
+  std::vector<FloorViolation> out;
+
+  bool full() const { return options.max_violations > 0 && out.size() >= options.max_violations; }
+  void report(FloorViolation v) {
+    if (reported[std::size_t(v.agent)] || full()) return;
+    reported[std::size_t(v.agent)] = 1;
+    out.push_back(v);
+  }
+
+  // Agents whose disk is in a cell at the moment it closes, in [t0, t1].
+  void mark_caught(const std::vector<Trajectory>& window, double t0, double t1) {
+    for (double s : starts) {
+      if (s < t0 || s > t1) continue;
+      for (std::size_t i = 0; i < window.size(); ++i) {
+        if (window[i].empty()) continue;
+        const Vec2 p = window[i].at(s);
+        const double r = radii[i];
+        for (int cy = int(std::floor(p.y() - r + 0.5)); cy <= int(std::ceil(p.y() + r - 0.5)); ++cy)
+          for (int cx = int(std::floor(p.x() - r + 0.5)); cx <= int(std::ceil(p.x() + r - 0.5)); ++cx) {
+            if (!grid.in_bounds(cx, cy) || segment_cell_distance(p, p, cx, cy) >= r - kContactTolerance) continue;
+            for (const Closure& c : closed[std::size_t(grid.id(cx, cy))])
+              if (c.from == s) caught.insert(key(i, grid.id(cx, cy)));
+          }
+      }
+    }
+  }
+
+  void check_piece(std::size_t i, const Waypoint& p, const Waypoint& q) {
+    const double r = radii[i];
+    const int x0 = int(std::floor(std::min(p.x, q.x) - r + 0.5)), x1 = int(std::ceil(std::max(p.x, q.x) + r - 0.5));
+    const int y0 = int(std::floor(std::min(p.y, q.y) - r + 0.5)), y1 = int(std::ceil(std::max(p.y, q.y) + r - 0.5));
+    for (int cy = std::max(0, y0); cy <= std::min(grid.height() - 1, y1); ++cy)
+      for (int cx = std::max(0, x0); cx <= std::min(grid.width() - 1, x1); ++cx)
+        for (const Closure& c : closed[std::size_t(grid.id(cx, cy))]) {
+          // Caught inside when it closed: the first `leave_within` steps are its way out.
+          const bool in = caught.count(key(i, grid.id(cx, cy))) > 0;
+          const double from = in ? std::min(c.until, c.from + options.leave_within) : c.from;
+          if (from < c.until && overlaps(p, q, r, cx, cy, from, c.until)) {
+            const auto kind = in ? FloorViolation::Kind::StayedInClosed : FloorViolation::Kind::EnteredClosed;
+            report({kind, int(i), std::max(std::isfinite(p.t) ? p.t : from, from), {cx, cy}, c.line});
+            return;
+          }
+        }
+  }
+
+  void check_fails(const std::vector<Trajectory>& window, double t0, double t1) {
+    for (const FloorEvent& e : fails) {
+      if (e.agent < 0 || std::size_t(e.agent) >= window.size()) continue;
+      const Trajectory& tr = window[std::size_t(e.agent)];
+      const double from = double(e.step), until = e.duration < 0 ? kForever : from + e.duration;
+      if (until < t0 || from > t1 || tr.empty()) continue;
+      const Vec2 at = tr.at(std::max(from, t0));
+      for (const Waypoint& w : tr.waypoints)
+        if (w.t > std::max(from, t0) && w.t <= until && (w.pos() - at).norm() > 1e-9) {
+          report({FloorViolation::Kind::MovedWhileDown, e.agent, w.t, {-1, -1}, e.line});
+          break;
+        }
+    }
+  }
+};
+
+FloorChecker::FloorChecker(const Grid& grid, std::vector<double> radii, const std::vector<FloorEvent>& events,
+                           FloorCheckOptions options)
+    : impl_(new Impl{grid, std::move(radii), {}, options, closures(grid, events), {}, {}, {}, {}}) {
+  impl_->reported.assign(impl_->radii.size(), 0);
+  for (const FloorEvent& e : events) {
+    if (e.kind == FloorEvent::Kind::Fail) impl_->fails.push_back(e);
+    if (e.kind == FloorEvent::Kind::Block) impl_->starts.push_back(double(e.step));
+  }
+  std::sort(impl_->starts.begin(), impl_->starts.end());
+  impl_->starts.erase(std::unique(impl_->starts.begin(), impl_->starts.end()), impl_->starts.end());
+}
+
+FloorChecker::~FloorChecker() { delete impl_; }
+
+void FloorChecker::check(const std::vector<Trajectory>& window, double t0, double t1, bool last) {
+  if (last) t1 = kForever;
+  impl_->mark_caught(window, t0, t1);
+  for (std::size_t i = 0; i < window.size() && i < impl_->radii.size() && !impl_->full(); ++i)
+    for_each_piece(window[i], t0, t1, [&](const Waypoint& p, const Waypoint& q) {
+      if (!impl_->reported[i]) impl_->check_piece(i, p, q);
+    });
+  impl_->check_fails(window, t0, t1);
+}
+
+const std::vector<FloorViolation>& FloorChecker::violations() const { return impl_->out; }
 
 std::vector<FloorViolation> check_floor(const Grid& grid, const std::vector<Trajectory>& trajectories,
                                         const std::vector<double>& radii, const std::vector<FloorEvent>& events,
                                         const FloorCheckOptions& options) {
-  std::vector<FloorViolation> out;
-  auto full = [&] { return options.max_violations > 0 && out.size() >= options.max_violations; };
-  const auto closed = closures(grid, events);
-  for (std::size_t i = 0; i < trajectories.size() && !full(); ++i) {
-    const Trajectory& tr = trajectories[i];
-    const double r = radii[i];
-    bool found = false;  // one violation an agent: its first
-    for_each_piece(tr, [&](const Waypoint& p, const Waypoint& q) {
-      if (found || full()) return;
-      // The cells the swept disk can reach.
-      const double t0 = std::isfinite(p.t) ? p.t : q.t;
-      const int x0 = int(std::floor(std::min(p.x, q.x) - r + 0.5)), x1 = int(std::ceil(std::max(p.x, q.x) + r - 0.5));
-      const int y0 = int(std::floor(std::min(p.y, q.y) - r + 0.5)), y1 = int(std::ceil(std::max(p.y, q.y) + r - 0.5));
-      for (int cy = std::max(0, y0); cy <= std::min(grid.height() - 1, y1); ++cy)
-        for (int cx = std::max(0, x0); cx <= std::min(grid.width() - 1, x1); ++cx)
-          for (const Closure& c : closed[std::size_t(grid.id(cx, cy))]) {
-            // Caught inside when it closed: the first `leave_within` steps are its way out.
-            const bool caught = overlaps_at(tr, r, cx, cy, c.from);
-            const double grace = caught ? std::min(c.until, c.from + options.leave_within) : c.from;
-            if (caught && overlaps(p, q, r, cx, cy, grace, c.until) && grace < c.until) {
-              out.push_back({FloorViolation::Kind::StayedInClosed, int(i), std::max(t0, grace), {cx, cy}, c.line});
-              found = true;
-              return;
-            }
-            if (!caught && overlaps(p, q, r, cx, cy, c.from, c.until) && (q.t > c.from || !std::isfinite(q.t))) {
-              out.push_back({FloorViolation::Kind::EnteredClosed, int(i), std::max(t0, c.from), {cx, cy}, c.line});
-              found = true;
-              return;
-            }
-          }
-    });
-  }
-  for (const FloorEvent& e : events) {
-    if (e.kind != FloorEvent::Kind::Fail || full()) continue;
-    if (e.agent < 0 || std::size_t(e.agent) >= trajectories.size()) continue;
-    const Trajectory& tr = trajectories[std::size_t(e.agent)];
-    const double from = double(e.step), until = e.duration < 0 ? kForever : from + e.duration;
-    const Vec2 at = tr.at(from);
-    for (const Waypoint& w : tr.waypoints)
-      if (w.t > from && w.t <= until && (w.pos() - at).norm() > 1e-9) {
-        out.push_back({FloorViolation::Kind::MovedWhileDown, e.agent, w.t, {-1, -1}, e.line});
-        break;
-      }
-  }
-  return out;
+  FloorChecker checker(grid, radii, events, options);
+  checker.check(trajectories, -kForever, kForever, true);
+  return checker.violations();
 }
 
 }  // namespace taut

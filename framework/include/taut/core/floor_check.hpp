@@ -29,7 +29,25 @@ struct FloorCheckOptions {
   std::size_t max_violations = 0;  // stop after this many (0: all)
 };
 
-// `events` in any order; the grid is the map at step 0.
+// Checks a run window by window (a compact run file streams so): windows in
+// time order, each covering [t0, t1]; the last one also covers what follows.
+class TAUT_API FloorChecker {
+ public:
+  // `events` in any order; the grid is the map at step 0.
+  FloorChecker(const Grid& grid, std::vector<double> radii, const std::vector<FloorEvent>& events,
+               FloorCheckOptions options = {});
+  ~FloorChecker();
+  FloorChecker(const FloorChecker&) = delete;
+  FloorChecker& operator=(const FloorChecker&) = delete;
+  void check(const std::vector<Trajectory>& window, double t0, double t1, bool last);
+  const std::vector<FloorViolation>& violations() const;
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
+// The whole run at once.
 TAUT_API std::vector<FloorViolation> check_floor(const Grid& grid, const std::vector<Trajectory>& trajectories,
                                                  const std::vector<double>& radii,
                                                  const std::vector<FloorEvent>& events,
