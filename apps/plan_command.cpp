@@ -38,11 +38,13 @@ struct PlanOptions {
   bool keep_invalid = false;
 };
 
-PlanFile to_plan_file(const Grid& grid, const Query& q, const PipelineResult& r) {
+// `map` is the --map path as given (empty under a graph stage).
+PlanFile to_plan_file(const Grid& grid, const std::string& map, const Query& q, const PipelineResult& r) {
   PlanFile f;
-  f.map = grid.name;
+  f.map = map.empty() ? grid.name : map;
   f.width = grid.width();
   f.height = grid.height();
+  f.map_hash = map_hash(grid);
   f.agents = q.agents;
   for (std::size_t i = 0; i < q.size(); ++i) {
     f.starts.push_back(grid.cell(q.starts[i]));
@@ -86,6 +88,8 @@ int run_plan(const PlanOptions& o) {
                         "plan: give either --scen S.scen --agents N or --random N");
   if (!o.scen.empty() && o.agents <= 0)
     return report_error(static_cast<int>(Code::UsageError), "plan: --scen needs --agents N (N > 0)");
+  if (o.out == "-" && o.format != "mapf-vis")
+    return report_error(static_cast<int>(Code::UsageError), "plan: --out - (standard output) is for --format mapf-vis");
   if (o.random < 0)
     return report_error(static_cast<int>(Code::UsageError), "plan: --random needs N > 0");
   Registry registry;
@@ -118,10 +122,11 @@ int run_plan(const PlanOptions& o) {
   if (interrupted() && r.status.ok()) r.status = Status::error(Code::Cancelled, "cancelled");
   r.stats["peak_memory_mb"] = peak_memory_mb();
   if (plan_usable && !o.out.empty() && o.format == "mapf-vis") render::write_mapf_vis_file(grid, r.raw, o.out);
-  else if (plan_usable && !o.out.empty()) write_plan_file(to_plan_file(grid, q, r), o.out);
+  else if (plan_usable && !o.out.empty()) write_plan_file(to_plan_file(grid, o.map, q, r), o.out);
   if (o.keep_invalid && r.status.code == Code::InvalidPlan && !o.out.empty() && !interrupted())
-    write_invalid_plan(to_plan_file(grid, q, r), r.validation, o.out);
-  if (plan_usable && !o.quiet) std::cout << summary(q, r) << '\n';
+    write_invalid_plan(to_plan_file(grid, o.map, q, r), r.validation, o.out);
+  // With the plan on standard output (--out -), the summary goes to standard error.
+  if (plan_usable && !o.quiet) (o.out == "-" ? std::cerr : std::cout) << summary(q, r) << '\n';
   if (!r.status.ok()) return report_error(static_cast<int>(r.status.code), r.status.describe());
   return 0;
 }
@@ -145,7 +150,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
           "UINT", "non-negative"));
   cmd->add_option("--time-limit", o->time_limit,
                   "seconds for the whole run; overrides the pipeline's time_limit (default: its)");
-  cmd->add_option("--out", o->out, "write the plan file (JSON) here");
+  cmd->add_option("--out", o->out, "write the plan file (JSON) here; with --format mapf-vis, - is standard output");
   cmd->add_option("--format", o->format, "json (default) or mapf-vis: the raw grid plan as t:(x,y),... lines")
       ->check(CLI::IsMember({"json", "mapf-vis"}));
   add_plugin_path_option(cmd, o->plugin_paths);

@@ -1,12 +1,18 @@
 // taut render: pictures of a plan. The output's extension picks the kind:
-// .svg and .png draw the whole plan at once (map, raw grid paths, trajectories,
-// starts, goals, conflicts in red); .html is a self-contained animated viewer.
+// .svg and .png draw the whole plan at once (title, map, raw grid paths,
+// trajectories, starts, goals, conflicts in red, legend); .html is a
+// self-contained animated viewer. The map is --map, a pipeline's graph stage
+// (--config), or the map the plan records.
 #include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "commands.hpp"
+#include "plan_map.hpp"
+#include "plugin_path_option.hpp"
+#include "render/picture_layout.hpp"
 #include "render/plan_drawing.hpp"
 #include "render/png_canvas.hpp"
 #include "render/render_input.hpp"
@@ -21,6 +27,7 @@ namespace {
 
 struct RenderOptions {
   render::RenderSources sources;
+  PlanMapOptions grid;
   std::string out;
   std::optional<int> scale;
   std::optional<double> from, to;
@@ -32,28 +39,58 @@ bool ends_with(const std::string& s, const std::string& tail) {
                                                [](char a, char b) { return std::tolower(a) == b; });
 }
 
+std::string show(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+[[noreturn]] void usage(const std::string& what) { throw Error(Code::UsageError, "render: " + what); }
+
+// --from and --to: numbers, in order, and overlapping the plan's time span.
+void check_window(const RenderOptions& o, const render::TimeSpan& span) {
+  for (const auto& [flag, v] : {std::pair{"--from", o.from}, std::pair{"--to", o.to}})
+    if (v && std::isnan(*v)) usage(std::string(flag) + " nan: is not a number (a time, e.g. 12.5)");
+    else if (v && !std::isfinite(*v)) usage(std::string(flag) + " " + show(*v) + ": must be a finite time");
+  if (o.from && o.to && *o.from > *o.to)
+    usage("--from " + show(*o.from) + " must not be after --to " + show(*o.to));
+  const std::string run = " (the plan runs from t = " + show(span.start) + " to " + show(span.end) + ")";
+  if (o.from && *o.from > span.end) usage("--from " + show(*o.from) + " is after the plan ends" + run);
+  if (o.to && *o.to < span.start) usage("--to " + show(*o.to) + " is before the plan starts" + run);
+}
+
 int run_render(const RenderOptions& o) {
   const bool svg = ends_with(o.out, ".svg"), png = ends_with(o.out, ".png"), html = ends_with(o.out, ".html");
-  if (!svg && !png && !html)
-    return report_error(static_cast<int>(Code::UsageError),
-                        "render: --out must end in .svg, .png or .html (got '" + o.out + "')");
-  if ((o.from || o.to) && !html)
-    return report_error(static_cast<int>(Code::UsageError), "render: --from and --to are for .html output");
-  if (o.scale && (*o.scale < 1 || *o.scale > 256))
-    return report_error(static_cast<int>(Code::UsageError), "render: --scale must be in [1, 256]");
-  const render::RenderInput in = render::load_render_input(o.sources);
+  if (!svg && !png && !html) usage("--out must end in .svg, .png or .html (got '" + o.out + "')");
+  if ((o.from || o.to) && !html) usage("--from and --to are for .html output");
+  if (o.scale && (*o.scale < 1 || *o.scale > 256)) usage("--scale must be in [1, 256]");
+  PlanFile plan = render::read_plan_to_draw(o.sources.plan);
+  if (html) check_window(o, render::time_span(plan));
+  PlanGrid g = load_plan_grid("render", o.sources.plan, plan.map, o.grid);
+  const render::RenderInput in = render::load_render_input(o.sources, std::move(plan), std::move(g.grid), g.name);
   // Pixels per cell: the whole map in about 1600 pixels, 2 to 32 per cell.
   const int longest = std::max(in.grid.width(), in.grid.height());
   const int scale = o.scale.value_or(std::clamp(static_cast<int>(1600 / longest), 2, 32));
   std::string bytes;
-  if (svg) {
-    render::SvgCanvas canvas(scale);
-    render::draw_plan(in, canvas, 5.0 / scale);  // markers at least 5 px across
-    bytes = canvas.str();
-  } else if (png) {
-    render::PngCanvas canvas(in.grid.width(), in.grid.height(), scale);
-    render::draw_plan(in, canvas, 5.0 / scale);  // markers at least 5 px across
-    bytes = canvas.png();
+  if (svg || png) {
+    const render::PictureLayout layout = render::lay_out(in, scale);
+    if (png && layout.pixels() > render::kMaxPngPixels) {
+      int fits = scale;
+      while (fits > 1 && render::lay_out(in, fits).pixels() > render::kMaxPngPixels) --fits;
+      usage("--scale " + std::to_string(scale) + " makes a " + std::to_string(layout.width) + "x" +
+            std::to_string(layout.height) + " pixel PNG, more than the bound of " +
+            std::to_string(render::kMaxPngPixels) + " pixels (" + std::to_string(render::kMaxPngPixels >> 20) +
+            " Mpx); give --scale " + std::to_string(fits) + " or less, or write .svg");
+    }
+    if (svg) {
+      render::SvgCanvas canvas(layout);
+      render::draw_picture(in, layout, canvas);
+      bytes = canvas.str();
+    } else {
+      render::PngCanvas canvas(layout);
+      render::draw_picture(in, layout, canvas);
+      bytes = canvas.png();
+    }
   } else {
     bytes = render::viewer_html(in, {o.from, o.to});
   }
@@ -72,11 +109,16 @@ void add_render_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "render", "Draw a plan: .svg or .png (the whole plan), or .html (a self-contained animated viewer)");
   cmd->add_option("plan", o->sources.plan, "plan file: taut plan JSON, or taut run output (.json or compact .tpc)")->required();
-  cmd->add_option("--map", o->sources.map, "the MovingAI .map the plan is for")->required();
+  cmd->add_option("--map", o->grid.map, "the MovingAI .map the plan is for (default: the map the plan records)");
+  cmd->add_option("--config", o->grid.config,
+                  "a pipeline TOML whose graph stage builds the plan's grid (e.g. configs/octomap.toml)");
+  add_plugin_path_option(cmd, o->grid.plugin_paths);
   cmd->add_option("--out", o->out, "output file: .svg, .png or .html")->required();
   cmd->add_option("--raw", o->sources.raw,
                   "the raw grid plan to overlay: taut plan --format mapf-vis output, or a plan file");
-  cmd->add_option("--scale", o->scale, "pixels per cell for .svg/.png (default: about 1600 px across)");
+  cmd->add_option("--scale", o->scale,
+                  "pixels per cell for .svg/.png, 1 to 256 (default: about 1600 px across); a PNG has at most " +
+                      std::to_string(render::kMaxPngPixels >> 20) + " Mpx");
   cmd->add_option("--from", o->from, "html: show the plan from this time on (long lifelong runs)");
   cmd->add_option("--to", o->to, "html: show the plan up to this time");
   cmd->add_flag("--quiet,-q", o->quiet, "print nothing on success");

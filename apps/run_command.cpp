@@ -127,7 +127,7 @@ int run_lifelong(const RunOptions& o) {
   const std::string compact = json ? o.out + ".compact" : o.out;
   std::unique_ptr<CompactPlanWriter> writer;
   if (!o.out.empty()) {
-    CompactPlanHeader h{grid.name, grid.width(), grid.height(), agents, {}};
+    CompactPlanHeader h{map.empty() ? grid.name : map, grid.width(), grid.height(), agents, {}, map_hash(grid)};
     for (CellId s : starts) h.starts.push_back(grid.cell(s));
     writer = std::make_unique<CompactPlanWriter>(compact, h);
   }

@@ -1,53 +1,42 @@
 // taut validate: check a plan file with the exact continuous-time validator.
-// The grid comes from --map (a MovingAI file) or from a pipeline's graph
-// stage (--config, e.g. an OctoMap slice), the same way `taut plan` built it.
+// The grid comes from --map (a MovingAI file), from a pipeline's graph stage
+// (--config, e.g. an OctoMap slice), the same way `taut plan` built it, or
+// from the map the plan records; it must be the plan's map (size and hash).
 #include <iostream>
 #include <sstream>
 
 #include "commands.hpp"
 #include "validate_compact.hpp"
 #include "taut/io/compact_plan.hpp"
-#include "interrupt.hpp"
+#include "plan_map.hpp"
 #include "plugin_path_option.hpp"
 #include "taut/core/status.hpp"
 #include "taut/core/validator.hpp"
-#include "taut/io/movingai.hpp"
 #include "taut/io/plan_file.hpp"
-#include "taut/runtime/pipeline.hpp"
 
 namespace taut::cli {
 
 namespace {
 
 struct ValidateOptions {
-  std::string plan, map, config;
-  std::vector<std::string> plugin_paths;
+  std::string plan;
+  PlanMapOptions grid;
   int show = 10;
 };
 
-Grid load_grid(const ValidateOptions& o) {
-  if (o.config.empty()) return read_movingai_map(o.map);
-  Registry registry;
-  add_plugin_paths(registry, o.plugin_paths);
-  Pipeline pipeline = Pipeline::from_file(o.config, registry);
-  if (o.map.empty() && !pipeline.has_graph_stage())
-    throw Error(Code::UsageError, "validate: --map is required (" + o.config + " has no graph stage)");
-  return pipeline.build_graph({o.map}, pipeline.deadline(interrupt_flag()));
-}
-
 int run_validate(const ValidateOptions& o) {
-  if (o.map.empty() && o.config.empty())
+  if (o.show < 0)
     return report_error(static_cast<int>(Code::UsageError),
-                        "validate: give --map M.map or --config C.toml (the pipeline's graph stage)");
-  if (is_compact_plan(o.plan)) return validate_compact_command(o.plan, o.map, o.show);
+                        "validate: --show " + std::to_string(o.show) + ": must be 0 or more");
+  if (is_compact_plan(o.plan)) {
+    const std::string recorded = CompactPlanReader(o.plan).header().map;
+    const PlanGrid g = load_plan_grid("validate", o.plan, recorded, o.grid);
+    return validate_compact_command(o.plan, g.grid, g.name, o.show);
+  }
   const PlanFile plan = read_plan_file(o.plan);
-  const Grid grid = load_grid(o);
-  const std::string grid_name = o.map.empty() ? o.config + "'s graph" : o.map;
-  if (plan.width != grid.width() || plan.height != grid.height())
-    return report_error(static_cast<int>(Code::InputError),
-                        o.plan + ": plan is for a " + std::to_string(plan.width) + "x" +
-                            std::to_string(plan.height) + " map, " + grid_name + " is " +
-                            std::to_string(grid.width()) + "x" + std::to_string(grid.height()));
+  const PlanGrid g = load_plan_grid("validate", o.plan, plan.map, o.grid);
+  const Grid& grid = g.grid;
+  check_plan_map(o.plan, plan.width, plan.height, plan.map_hash, grid, g.name);
   std::vector<double> radii;
   for (const Agent& a : plan.agents) radii.push_back(a.radius);
   const ValidationReport v = validate(grid, plan.trajectories, radii);
@@ -86,11 +75,12 @@ void add_validate_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<ValidateOptions>();
   CLI::App* cmd = app.add_subcommand(
       "validate", "Check a plan file: exit 0 iff collision-free in continuous time and inside the map");
-  cmd->add_option("plan", o->plan, "plan file (JSON) written by taut plan")->required();
-  cmd->add_option("--map", o->map, "the MovingAI .map the plan is for");
-  cmd->add_option("--config", o->config,
+  cmd->add_option("plan", o->plan, "plan file: taut plan JSON, or taut run output (.json or compact .tpc)")
+      ->required();
+  cmd->add_option("--map", o->grid.map, "the MovingAI .map the plan is for (default: the map the plan records)");
+  cmd->add_option("--config", o->grid.config,
                   "a pipeline TOML whose graph stage builds the plan's grid (e.g. configs/octomap.toml)");
-  add_plugin_path_option(cmd, o->plugin_paths);
+  add_plugin_path_option(cmd, o->grid.plugin_paths);
   cmd->add_option("--show", o->show, "how many problems to list (default 10)");
   cmd->callback([o, &exit_code] { exit_code = run_validate(*o); });
 }

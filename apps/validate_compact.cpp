@@ -5,12 +5,11 @@
 #include "commands.hpp"
 #include "taut/io/compact_plan.hpp"
 #include "taut/core/status.hpp"
-#include "taut/io/movingai.hpp"
 
 namespace taut::cli {
 
-int validate_compact_command(const std::string& plan, const std::string& map, int show) {
-  const Grid grid = read_movingai_map(map);
+int validate_compact_command(const std::string& plan, Grid grid, const std::string& grid_name, int show) {
+  grid.name = grid_name;  // validate_compact_plan names it when it is not the plan's map
   const CompactValidation v = validate_compact_plan(grid, plan);
   const std::size_t agents = CompactPlanReader(plan).header().agents.size();
   if (v.ok()) {

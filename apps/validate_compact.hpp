@@ -3,8 +3,11 @@
 // checked window by window with the exact validator.
 #include <string>
 
+#include "taut/core/grid.hpp"
+
 namespace taut::cli {
 
-int validate_compact_command(const std::string& plan, const std::string& map, int show);
+// `grid_name` names the grid in messages.
+int validate_compact_command(const std::string& plan, Grid grid, const std::string& grid_name, int show);
 
 }  // namespace taut::cli

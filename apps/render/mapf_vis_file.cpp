@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <fstream>
+#include <iostream>
 
 #include "taut/core/status.hpp"
 #include "taut/io/plan_file.hpp"
@@ -28,7 +29,11 @@ std::string mapf_vis_text(const Grid& grid, const DiscretePlan& plan) {
 }
 
 void write_mapf_vis_file(const Grid& grid, const DiscretePlan& plan, const std::string& path) {
-  write_file_atomically(path, mapf_vis_text(grid, plan));
+  if (path != "-") return write_file_atomically(path, mapf_vis_text(grid, plan));
+  const std::string text = mapf_vis_text(grid, plan);
+  std::cout.write(text.data(), static_cast<std::streamsize>(text.size()));
+  std::cout.flush();
+  if (!std::cout) throw Error(Code::InputError, "--out -: cannot write the plan to standard output");
 }
 
 namespace {

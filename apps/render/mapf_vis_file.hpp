@@ -14,7 +14,8 @@
 namespace taut::render {
 
 std::string mapf_vis_text(const Grid& grid, const DiscretePlan& plan);
-// Atomic write; throws Error(InputError) when the file cannot be written.
+// Atomic write; `path` "-" writes to standard output. Throws Error(InputError)
+// when the file (or standard output) cannot be written.
 void write_mapf_vis_file(const Grid& grid, const DiscretePlan& plan, const std::string& path);
 
 // paths[i][k] is agent i's cell at step k. Lines without ":(" are skipped

@@ -45,6 +45,8 @@ const char* layer_name(Layer layer) {
     case Layer::Goal: return "goal";
     case Layer::Start: return "start";
     case Layer::Conflict: return "conflict";
+    case Layer::Title: return "title";
+    case Layer::Legend: return "legend";
   }
   return "";
 }
@@ -78,6 +80,41 @@ void draw_plan(const RenderInput& in, Canvas& canvas, double min_marker) {
     canvas.ring(pb, plan.agents[c.b].radius + 0.1, kConflictColor, 0.12, Layer::Conflict, plan.agents[c.b].id);
     canvas.polyline({pa, pb}, kConflictColor, 0.12, false, Layer::Conflict, plan.agents[c.a].id);
   }
+}
+
+void draw_caption(const PictureLayout& l, Canvas& canvas) {
+  const double cell = 1.0 / l.scale;  // one page pixel, in cells
+  const auto at = [&](double px, double py) { return Vec2(l.plan_x(px), l.plan_y(py)); };
+  canvas.text(at(l.title_x, l.title_y), l.title, PictureLayout::kTitleSize * cell, true, kTextColor, Layer::Title);
+  const Rgb example = agent_color(0);
+  const double box = PictureLayout::kSwatch;
+  for (const LegendEntry& e : l.legend) {
+    const Vec2 mid = at(e.x + box / 2, e.y + box / 2);
+    const double half = box / 2 * cell;
+    switch (e.swatch) {
+      case Swatch::Start: canvas.disk(mid, half * 0.8, example, Layer::Legend, -1); break;
+      case Swatch::Goal: canvas.square(mid, half * 0.7, example, 2 * cell, Layer::Legend, -1); break;
+      case Swatch::Trajectory:
+        canvas.polyline({at(e.x, e.y + box / 2), at(e.x + box, e.y + box / 2)}, example, 3 * cell, false,
+                        Layer::Legend, -1);
+        break;
+      case Swatch::Raw:
+        canvas.polyline({at(e.x, e.y + box / 2), at(e.x + box, e.y + box / 2)}, example, 2 * cell, true,
+                        Layer::Legend, -1);
+        break;
+      case Swatch::Conflict: canvas.ring(mid, half * 0.75, kConflictColor, 2.5 * cell, Layer::Legend, -1); break;
+      case Swatch::Wall: canvas.block(mid, half * 0.8, kBlockedColor, Layer::Legend); break;
+      case Swatch::Note: break;
+    }
+    const double text_x = e.swatch == Swatch::Note ? e.x : e.x + box + 5;
+    canvas.text(at(text_x, e.y + box / 2 + PictureLayout::kLegendSize * 0.35), e.label,
+                PictureLayout::kLegendSize * cell, false, kTextColor, Layer::Legend);
+  }
+}
+
+void draw_picture(const RenderInput& in, const PictureLayout& layout, Canvas& canvas) {
+  draw_plan(in, canvas, 5.0 / layout.scale);  // markers at least 5 px across
+  draw_caption(layout, canvas);
 }
 
 }  // namespace taut::render

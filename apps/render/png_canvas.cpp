@@ -23,17 +23,19 @@ void set_color(cairo_t* cr, Rgb c, double alpha = 1.0) {
 
 }  // namespace
 
-PngCanvas::PngCanvas(int width_cells, int height_cells, int pixels_per_cell)
-    : s_(std::make_unique<Surface>()), scale_(pixels_per_cell) {
-  const long long w = 1LL * width_cells * pixels_per_cell, h = 1LL * height_cells * pixels_per_cell;
-  if (w <= 0 || h <= 0 || w > 32767 || h > 32767)
+PngCanvas::PngCanvas(const PictureLayout& layout)
+    : s_(std::make_unique<Surface>()), scale_(layout.scale) {
+  const long long w = layout.width, h = layout.height;
+  if (w <= 0 || h <= 0 || w > 32767 || h > 32767 || layout.pixels() > kMaxPngPixels)
     throw Error(Code::UsageError, "render: a " + std::to_string(w) + "x" + std::to_string(h) +
-                                      " pixel PNG is too large (at most 32767 per side); lower --scale");
+                                      " pixel PNG is too large (at most " + std::to_string(kMaxPngPixels) +
+                                      " pixels, 32767 a side); lower --scale");
   s_->surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(w), static_cast<int>(h));
   if (cairo_surface_status(s_->surface) != CAIRO_STATUS_SUCCESS)
     throw Error(Code::OutOfMemory, "render: cannot allocate a " + std::to_string(w) + "x" + std::to_string(h) +
                                        " pixel picture");
   s_->cr = cairo_create(s_->surface);
+  cairo_translate(s_->cr, layout.map_x, layout.map_y);
   cairo_scale(s_->cr, scale_, scale_);
   cairo_translate(s_->cr, 0.5, 0.5);
   cairo_set_line_join(s_->cr, CAIRO_LINE_JOIN_ROUND);
@@ -47,10 +49,13 @@ PngCanvas::~PngCanvas() {
 
 void PngCanvas::map(const Grid& grid) {
   cairo_t* cr = s_->cr;
-  set_color(cr, kFreeColor);
+  set_color(cr, kPageColor);
   cairo_paint(cr);
   // Cells are whole pixels: no antialiasing, so neighbouring cells leave no seams.
   cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
+  set_color(cr, kFreeColor);
+  cairo_rectangle(cr, -0.5, -0.5, grid.width(), grid.height());
+  cairo_fill(cr);
   set_color(cr, kBlockedColor);
   for (int y = 0; y < grid.height(); ++y)
     for (int x = 0; x < grid.width();) {
@@ -104,6 +109,23 @@ void PngCanvas::ring(Vec2 centre, double radius, Rgb stroke_color, double width,
 void PngCanvas::square(Vec2 centre, double half, Rgb stroke_color, double width, Layer, int) {
   cairo_rectangle(s_->cr, centre.x() - half, centre.y() - half, 2 * half, 2 * half);
   stroke(stroke_color, width);
+}
+
+void PngCanvas::block(Vec2 centre, double half, Rgb fill, Layer) {
+  cairo_rectangle(s_->cr, centre.x() - half, centre.y() - half, 2 * half, 2 * half);
+  set_color(s_->cr, fill);
+  cairo_fill(s_->cr);
+}
+
+void PngCanvas::text(Vec2 at, const std::string& line, double size, bool bold, Rgb color, Layer) {
+  cairo_t* cr = s_->cr;
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  set_color(cr, color);
+  cairo_move_to(cr, at.x(), at.y());
+  cairo_show_text(cr, line.c_str());
+  cairo_new_path(cr);
 }
 
 namespace {

@@ -1,10 +1,9 @@
 // Loading a plan for drawing (see render_input.hpp).
 #include "render/render_input.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <filesystem>
+#include <cmath>
+#include <limits>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -14,28 +13,10 @@
 #include "taut/core/status.hpp"
 #include "taut/core/validator.hpp"
 #include "taut/io/compact_plan.hpp"
-#include "taut/io/movingai.hpp"
 
 namespace taut::render {
 
 namespace {
-
-// A taut-plan JSON file, or the compact form `taut run` writes for long runs
-// (converted through a temporary JSON file, removed again).
-PlanFile read_any_plan(const std::string& path) {
-  if (!is_compact_plan(path)) return read_plan_file(path);
-  namespace fs = std::filesystem;
-  const fs::path tmp = fs::temp_directory_path() / ("taut_render_" + std::to_string(::getpid()) + ".json");
-  struct Remove {
-    fs::path p;
-    ~Remove() {
-      std::error_code ec;
-      fs::remove(p, ec);
-    }
-  } remove{tmp};
-  compact_plan_to_json(path, tmp.string());
-  return read_plan_file(tmp.string());
-}
 
 using Json = nlohmann::json;
 
@@ -155,16 +136,28 @@ std::vector<std::vector<Cell>> read_raw(const std::string& path, const RenderInp
 
 }  // namespace
 
-RenderInput load_render_input(const RenderSources& sources) {
+TimeSpan time_span(const PlanFile& plan) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Trajectory& t : plan.trajectories)
+    if (!t.empty()) lo = std::min(lo, t.start_time()), hi = std::max(hi, t.end_time());
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return {};
+  return {lo, hi};
+}
+
+PlanFile read_plan_to_draw(const std::string& path) {
+  return is_compact_plan(path) ? read_compact_plan(path) : read_plan_file(path);
+}
+
+RenderInput load_render_input(const RenderSources& sources, PlanFile plan, Grid grid,
+                              const std::string& grid_name) {
   RenderInput in;
-  in.plan = read_any_plan(sources.plan);
-  in.grid = read_movingai_map(sources.map);
-  if (in.plan.width != in.grid.width() || in.plan.height != in.grid.height())
-    throw Error(Code::InputError, sources.plan + ": plan is for a " + std::to_string(in.plan.width) + "x" +
-                                      std::to_string(in.plan.height) + " map, " + sources.map + " is " +
-                                      std::to_string(in.grid.width()) + "x" + std::to_string(in.grid.height()));
+  check_plan_map(sources.plan, plan.width, plan.height, plan.map_hash, grid, grid_name);
+  in.plan = std::move(plan);
+  in.grid = std::move(grid);
   if (!sources.raw.empty()) in.raw = read_raw(sources.raw, in);
-  if (auto listed = conflicts_listed_in(sources.plan, in.plan)) {
+  if (is_compact_plan(sources.plan)) {
+    in.conflicts = validate_conflicts(in.grid, in.plan);
+  } else if (auto listed = conflicts_listed_in(sources.plan, in.plan)) {
     in.conflicts = std::move(*listed);
     in.conflicts_from_plan = true;
   } else {

@@ -33,12 +33,23 @@ struct RenderInput {
 
 struct RenderSources {
   std::string plan;
-  std::string map;
   std::string raw;  // optional: a mapf-vis text plan or a taut plan file of the raw grid plan
 };
 
-// Throws Error(InputError) naming the file on bad or mismatched input.
-RenderInput load_render_input(const RenderSources& sources);
+// When the plan's trajectories start and end (both 0 for a plan without any).
+struct TimeSpan {
+  double start = 0.0, end = 0.0;
+};
+TimeSpan time_span(const PlanFile& plan);
+
+// A taut-plan JSON file or the compact form `taut run` writes.
+PlanFile read_plan_to_draw(const std::string& path);
+
+// `plan` read from sources.plan, on `grid` (named `grid_name` in messages),
+// which must be the plan's map (check_plan_map). Throws Error(InputError)
+// naming the file on bad or mismatched input.
+RenderInput load_render_input(const RenderSources& sources, PlanFile plan, Grid grid,
+                              const std::string& grid_name);
 
 // The plan file's "conflicts" (and "obstacle_hits") entries, if it has any:
 // objects with "agents": [id, id] (or "agent": id) and "first_contact" or

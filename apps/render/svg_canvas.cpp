@@ -32,6 +32,20 @@ void attr(std::string& out, const char* name, const std::string& v) {
   out += '"';
 }
 
+// Text content: the five XML specials escaped.
+std::string escaped(const std::string& text) {
+  std::string out;
+  for (char c : text) switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  return out;
+}
+
 }  // namespace
 
 void SvgCanvas::open(const char* element, Layer layer, int agent_id) {
@@ -125,11 +139,47 @@ void SvgCanvas::square(Vec2 centre, double half, Rgb stroke, double width, Layer
   body_ += "/>\n";
 }
 
+void SvgCanvas::block(Vec2 centre, double half, Rgb fill, Layer layer) {
+  open("rect", layer, -1);
+  attr(body_, "x", centre.x() - half);
+  attr(body_, "y", centre.y() - half);
+  attr(body_, "width", 2 * half);
+  attr(body_, "height", 2 * half);
+  attr(body_, "fill", fill.hex());
+  body_ += "/>\n";
+}
+
+void SvgCanvas::text(Vec2 at, const std::string& line, double size, bool bold, Rgb color, Layer layer) {
+  open("text", layer, -1);
+  attr(body_, "x", at.x());
+  attr(body_, "y", at.y());
+  attr(body_, "font-size", size);
+  body_ += " font-family=\"DejaVu Sans, Verdana, sans-serif\"";
+  if (bold) body_ += " font-weight=\"bold\"";
+  attr(body_, "fill", color.hex());
+  body_ += '>';
+  body_ += escaped(line);
+  body_ += "</text>\n";
+}
+
 std::string SvgCanvas::str() const {
+  const PictureLayout& l = layout_;
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\"";
-  attr(out, "width", width_ * scale_);
-  attr(out, "height", height_ * scale_);
-  out += " viewBox=\"-0.5 -0.5 " + std::to_string(width_) + " " + std::to_string(height_) + "\">\n";
+  attr(out, "width", l.width);
+  attr(out, "height", l.height);
+  std::string box;
+  for (double v : {l.plan_x(0), l.plan_y(0), 1.0 * l.width / l.scale, 1.0 * l.height / l.scale}) {
+    if (!box.empty()) box += ' ';
+    num(box, v);
+  }
+  attr(out, "viewBox", box);
+  out += ">\n<rect class=\"page\"";
+  attr(out, "x", l.plan_x(0));
+  attr(out, "y", l.plan_y(0));
+  attr(out, "width", 1.0 * l.width / l.scale);
+  attr(out, "height", 1.0 * l.height / l.scale);
+  attr(out, "fill", kPageColor.hex());
+  out += "/>\n";
   out += body_;
   out += "</svg>\n";
   return out;

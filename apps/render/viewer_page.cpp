@@ -104,11 +104,8 @@ void replace_once(std::string& text, const std::string& placeholder, const std::
 std::string viewer_html(const RenderInput& in, const ViewerOptions& options) {
   const PlanFile& plan = in.plan;
   const std::size_t n = plan.agents.size();
-  double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
-  for (const Trajectory& tr : plan.trajectories)
-    if (!tr.empty()) t_min = std::min(t_min, tr.start_time()), t_max = std::max(t_max, tr.end_time());
-  if (!std::isfinite(t_min)) t_min = t_max = 0.0;
-  const double from = options.from.value_or(t_min), to = options.to.value_or(t_max);
+  const TimeSpan span = time_span(plan);
+  const double from = options.from.value_or(span.start), to = options.to.value_or(span.end);
   if (!(from <= to)) throw Error(Code::UsageError, "render: --from must not be after --to");
 
   std::vector<std::vector<Waypoint>> kept(n);

@@ -10,6 +10,7 @@
 
 #include "common/io_helpers.hpp"
 #include "render/canvas.hpp"
+#include "render/picture_layout.hpp"
 #include "render/render_test_support.hpp"
 #include "taut/io/movingai.hpp"
 
@@ -24,6 +25,7 @@ constexpr double kContact = 1.65;
 struct Element {
   std::string name;
   std::map<std::string, std::string> attrs;
+  std::string text;  // a <text> element's content
   double num(const std::string& key) const { return std::stod(attrs.at(key)); }
   std::string get(const std::string& key) const {
     auto it = attrs.find(key);
@@ -46,7 +48,11 @@ std::vector<Element> parse_svg(const std::string& text) {
     const std::smatch& m = *it;
     const std::size_t at = base + static_cast<std::size_t>(m.position(0));
     const std::string between = text.substr(prev_end, at - prev_end);
-    EXPECT_EQ(between.find_first_not_of(" \n"), std::string::npos) << "text outside tags: " << between;
+    if (!open.empty() && open.back() == "text") {
+      out.back().text += between;  // a <text> element's content
+    } else {
+      EXPECT_EQ(between.find_first_not_of(" \n"), std::string::npos) << "text outside tags: " << between;
+    }
     prev_end = at + static_cast<std::size_t>(m.length(0));
     if (m[1] == "/") {
       EXPECT_FALSE(open.empty());
@@ -55,7 +61,7 @@ std::vector<Element> parse_svg(const std::string& text) {
       open.pop_back();
       continue;
     }
-    Element e{m[2], {}};
+    Element e{m[2], {}, {}};
     const std::string attrs = m[3];
     for (auto a = std::sregex_iterator(attrs.begin(), attrs.end(), attr); a != std::sregex_iterator(); ++a)
       e.attrs[(*a)[1]] = (*a)[2];
@@ -81,6 +87,10 @@ std::vector<std::pair<double, double>> points(const std::string& list) {
   return out;
 }
 
+render::RenderInput fixture_input() {
+  return render::load_render_input({kPlan, ""}, render::read_plan_to_draw(kPlan), read_movingai_map(kMap), kMap);
+}
+
 std::vector<Element> render_svg(const TempDir& dir, const std::string& plan, const std::string& extra = "") {
   const std::string out = dir.file("plan.svg");
   const CliResult r = taut_cli("render " + plan + " --map " + kMap + " --out " + out + " " + extra);
@@ -103,7 +113,13 @@ TEST(RenderSvg, MarksEveryAgentAtThePlansCoordinates) {
   const auto svg = render_svg(dir, kPlan);
   ASSERT_FALSE(svg.empty());
   EXPECT_EQ(svg[0].name, "svg");
-  EXPECT_EQ(svg[0].get("viewBox"), "-0.5 -0.5 12 7");  // x across (width 12), y down (height 7)
+  // The map's area in plan coordinates: x across (width 12), y down (height 7).
+  const auto free = with_class(svg, "free");
+  ASSERT_EQ(free.size(), 1u);
+  EXPECT_EQ(free[0].num("x"), -0.5);
+  EXPECT_EQ(free[0].num("y"), -0.5);
+  EXPECT_EQ(free[0].num("width"), 12);
+  EXPECT_EQ(free[0].num("height"), 7);
   const std::map<int, std::pair<int, int>> starts{{10, {0, 0}}, {11, {10, 6}}, {12, {5, 5}}, {13, {9, 5}}};
   const std::map<int, std::pair<int, int>> goals{{10, {6, 0}}, {11, {10, 6}}, {12, {9, 5}}, {13, {5, 5}}};
   const auto start_marks = with_class(svg, "start");
@@ -233,26 +249,31 @@ TEST(RenderPng, PixelsShowAgentsWallsFloorAndConflicts) {
   const CliResult r = taut_cli("render " + kPlan + " --map " + kMap + " --scale 10 --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
   const Image img = read_png(out);
-  ASSERT_EQ(img.width, 120);  // 12 cells across
-  ASSERT_EQ(img.height, 70);  // 7 cells down
-  const auto px = [](double v) { return static_cast<int>(std::floor((v + 0.5) * 10)); };
+  const render::PictureLayout layout = render::lay_out(fixture_input(), 10);
+  ASSERT_EQ(img.width, layout.width);
+  ASSERT_EQ(img.height, layout.height);
+  ASSERT_GE(img.width, 120);  // 12 cells across
+  ASSERT_GE(img.height, 70);  // 7 cells down
+  // Plan x and y to pixel columns and rows.
+  const auto px = [&](double v) { return layout.map_x + static_cast<int>(std::floor((v + 0.5) * 10)); };
+  const auto py = [&](double v) { return layout.map_y + static_cast<int>(std::floor((v + 0.5) * 10)); };
   // Each agent's start disk, in its own colour (agents are in file order 0..3).
   const std::vector<std::pair<int, int>> starts{{0, 0}, {10, 6}, {5, 5}, {9, 5}};
   for (std::size_t i = 0; i < starts.size(); ++i) {
-    EXPECT_TRUE(near(img.at(px(starts[i].first), px(starts[i].second)), render::agent_color(i), 2))
+    EXPECT_TRUE(near(img.at(px(starts[i].first), py(starts[i].second)), render::agent_color(i), 2))
         << "agent " << i;
     EXPECT_TRUE(is_agent_colour(render::agent_color(i)));
   }
   // Walls, and floor nobody passes.
   for (const auto& [x, y] : std::vector<std::pair<int, int>>{{2, 2}, {3, 3}, {8, 3}, {8, 4}})
-    EXPECT_TRUE(near(img.at(px(x), px(y)), render::kBlockedColor, 0)) << x << "," << y;
+    EXPECT_TRUE(near(img.at(px(x), py(y)), render::kBlockedColor, 0)) << x << "," << y;
   for (const auto& [x, y] : std::vector<std::pair<int, int>>{{11, 0}, {0, 6}, {4, 3}, {3, 6}})
-    EXPECT_TRUE(near(img.at(px(x), px(y)), render::kFreeColor, 0)) << x << "," << y;
+    EXPECT_TRUE(near(img.at(px(x), py(y)), render::kFreeColor, 0)) << x << "," << y;
   // Red at the conflict (agents 12 and 13 at first contact), none near the others.
-  EXPECT_GT(count_near(img, px(5 + kContact - 0.45), px(5), 1, is_red), 0);
-  EXPECT_GT(count_near(img, px(9 - kContact + 0.45), px(5), 1, is_red), 0);
-  EXPECT_EQ(count_near(img, px(0), px(0), 8, is_red), 0);
-  EXPECT_EQ(count_near(img, px(10), px(6), 8, is_red), 0);
+  EXPECT_GT(count_near(img, px(5 + kContact - 0.45), py(5), 1, is_red), 0);
+  EXPECT_GT(count_near(img, px(9 - kContact + 0.45), py(5), 1, is_red), 0);
+  EXPECT_EQ(count_near(img, px(0), py(0), 8, is_red), 0);
+  EXPECT_EQ(count_near(img, px(10), py(6), 8, is_red), 0);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "render/render_input.hpp"
 #include "render/viewer_page.hpp"
 #include "taut/core/status.hpp"
+#include "taut/io/movingai.hpp"
 
 namespace taut::test_support {
 namespace {
@@ -94,7 +95,9 @@ Packed unpack(const std::string& page) {
   return p;
 }
 
-render::RenderInput input() { return render::load_render_input({kPlan, kMap, ""}); }
+render::RenderInput input() {
+  return render::load_render_input({kPlan, ""}, render::read_plan_to_draw(kPlan), read_movingai_map(kMap), kMap);
+}
 
 TEST(ViewerPage, PackedPlanDecodesToThePlan) {
   const render::RenderInput in = input();

@@ -8,8 +8,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include <nlohmann/json.hpp>
-
+#include "compact_plan_header.hpp"
 #include "taut/core/status.hpp"
 
 namespace taut {
@@ -31,16 +30,7 @@ CompactPlanWriter::CompactPlanWriter(const std::string& path, const CompactPlanH
   temp_ = (folder / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()))).string();
   file_ = std::fopen(temp_.c_str(), "wb");
   if (!file_) throw Error(Code::InputError, path + ": cannot write: " + std::strerror(errno));
-  nlohmann::ordered_json j;
-  j["map"] = header.map;
-  j["width"] = header.width;
-  j["height"] = header.height;
-  j["agents"] = nlohmann::ordered_json::array();
-  for (std::size_t i = 0; i < header.agents.size(); ++i)
-    j["agents"].push_back({{"id", header.agents[i].id},
-                           {"radius", header.agents[i].radius},
-                           {"start", {header.starts[i].x, header.starts[i].y}}});
-  const std::string head = std::string(kMagic) + j.dump() + "\n";
+  const std::string head = std::string(kMagic) + io_detail::compact_header_json(header) + "\n";
   put(head.data(), head.size());
   last_.resize(header.agents.size());
   for (std::size_t i = 0; i < header.agents.size(); ++i)
@@ -137,18 +127,7 @@ CompactPlanReader::CompactPlanReader(const std::string& path) : path_(path) {
   read_line();
   if (line + "\n" != kMagic) throw Error(Code::InputError, path + ":1: not a compact plan file");
   read_line();
-  try {
-    const nlohmann::json j = nlohmann::json::parse(line);
-    header_.map = j.at("map").get<std::string>();
-    header_.width = j.at("width").get<int>();
-    header_.height = j.at("height").get<int>();
-    for (const auto& a : j.at("agents")) {
-      header_.agents.push_back({a.at("id").get<int>(), a.at("radius").get<double>()});
-      header_.starts.push_back({a.at("start").at(0).get<int>(), a.at("start").at(1).get<int>()});
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(Code::InputError, path + ":2: bad header: " + e.what());
-  }
+  header_ = io_detail::parse_compact_header(line, path);
   for (const Cell& c : header_.starts) last_.push_back({-1.0, double(c.x), double(c.y)});
 }
 
@@ -185,8 +164,13 @@ double CompactPlanReader::get_double() {
 bool CompactPlanReader::next_window(double& t0, std::vector<Trajectory>& window) {
   const int tag = std::fgetc(file_);
   if (tag == 'S') {
+    const long offset = std::ftell(file_);
     stats_.clear();
-    for (int c; (c = std::fgetc(file_)) != EOF && c != '\n';) stats_ += char(c);
+    int c;
+    while ((c = std::fgetc(file_)) != EOF && c != '\n') stats_ += char(c);
+    if (c == EOF)
+      throw Error(Code::InputError, path_ + ": the file ends inside its statistics line (cut short?)");
+    io_detail::check_compact_stats(stats_, path_, offset);
     return false;
   }
   if (tag != 'W') corrupt(tag == EOF ? "file ends without its statistics (cut short?)" : "bad block tag");

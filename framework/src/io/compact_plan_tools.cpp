@@ -12,6 +12,8 @@
 #include "taut/core/status.hpp"
 #include "taut/io/compact_plan.hpp"
 
+#include "compact_plan_header.hpp"
+
 #include <nlohmann/json.hpp>
 
 namespace taut {
@@ -38,6 +40,11 @@ std::string join_problem(const std::vector<Trajectory>& window, double t0, doubl
   return {};
 }
 
+// Where an agent ends, as a cell (a plan's goal).
+Cell nearest_cell(const Waypoint& w) {
+  return {static_cast<int>(std::lround(w.x)), static_cast<int>(std::lround(w.y))};
+}
+
 void append_number(std::string& out, double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
@@ -51,10 +58,7 @@ CompactValidation validate_compact_plan(const Grid& grid, const std::string& pat
   const auto& h = reader.header();
   CompactValidation out;
   out.report.min_pair_clearance = std::numeric_limits<double>::infinity();
-  if (h.width != grid.width() || h.height != grid.height())
-    throw Error(Code::InputError, path + ": plan is for a " + std::to_string(h.width) + "x" +
-                                      std::to_string(h.height) + " map, the map is " +
-                                      std::to_string(grid.width()) + "x" + std::to_string(grid.height()));
+  check_plan_map(path, h.width, h.height, h.map_hash, grid, grid.name.empty() ? "the map" : grid.name);
   std::vector<double> radii;
   for (const Agent& a : h.agents) radii.push_back(a.radius);
   std::vector<Waypoint> ends(h.agents.size(), Waypoint{-1.0, 0.0, 0.0});
@@ -76,6 +80,41 @@ CompactValidation validate_compact_plan(const Grid& grid, const std::string& pat
     out.report.min_pair_clearance = std::min(out.report.min_pair_clearance, r.min_pair_clearance);
   }
   return out;
+}
+
+PlanFile read_compact_plan(const std::string& path) {
+  CompactPlanReader reader(path);
+  const CompactPlanHeader& h = reader.header();
+  PlanFile plan;
+  plan.map = h.map;
+  plan.width = h.width;
+  plan.height = h.height;
+  plan.map_hash = h.map_hash;
+  plan.agents = h.agents;
+  plan.starts = h.starts;
+  plan.trajectories.resize(h.agents.size());
+  double t0;
+  std::vector<Trajectory> window;
+  while (reader.next_window(t0, window))
+    for (std::size_t i = 0; i < window.size(); ++i) {
+      auto& p = plan.trajectories[i].waypoints;
+      for (const Waypoint& w : window[i].waypoints) {
+        if (!p.empty() && p.back().t == w.t && p.back().x == w.x && p.back().y == w.y) continue;
+        if (!p.empty() && !(w.t > p.back().t))
+          throw Error(Code::InputError, path + ": agent " + std::to_string(h.agents[i].id) +
+                                            ": time goes back from t=" + std::to_string(p.back().t) + " to t=" +
+                                            std::to_string(w.t));
+        p.push_back(w);
+      }
+    }
+  for (std::size_t i = 0; i < h.agents.size(); ++i) {
+    const auto& p = plan.trajectories[i].waypoints;
+    if (!p.empty() && !(std::abs(p.back().x) < 1e9 && std::abs(p.back().y) < 1e9))
+      throw Error(Code::InputError, path + ": agent " + std::to_string(h.agents[i].id) + " ends at no point");
+    plan.goals.push_back(p.empty() ? h.starts[i] : nearest_cell(p.back()));
+  }
+  io_detail::read_compact_stats(reader.stats_json(), path, plan);
+  return plan;
 }
 
 void compact_plan_to_json(const std::string& compact_path, const std::string& json_path,
@@ -110,6 +149,7 @@ void compact_plan_to_json(const std::string& compact_path, const std::string& js
   };
   std::string text = "{\"format\":\"taut-plan\",\"version\":1,\"map\":";
   text += nlohmann::json(header.map).dump();
+  if (!header.map_hash.empty()) text += ",\"map_hash\":" + nlohmann::json(header.map_hash).dump();
   text += ",\"width\":" + std::to_string(header.width) + ",\"height\":" + std::to_string(header.height) +
           ",\n\"agents\":[\n";
   write(text);
@@ -137,11 +177,8 @@ void compact_plan_to_json(const std::string& compact_path, const std::string& js
       append_number(text, header.agents[i].radius);
       text += ",\"start\":[" + std::to_string(header.starts[i].x) + "," + std::to_string(header.starts[i].y) + "]";
       const Waypoint end = p.empty() ? Waypoint{0.0, double(header.starts[i].x), double(header.starts[i].y)} : p.back();
-      text += ",\"goal\":[";
-      append_number(text, end.x);
-      text += ",";
-      append_number(text, end.y);
-      text += "],\"path\":[";
+      const Cell goal = nearest_cell(end);
+      text += ",\"goal\":[" + std::to_string(goal.x) + "," + std::to_string(goal.y) + "],\"path\":[";
       for (std::size_t k = 0; k < p.size(); ++k) {
         text += k ? ",[" : "[";
         append_number(text, p[k].t);

@@ -86,6 +86,17 @@ void scan(const std::string& text, std::size_t max_depth, OnValue&& on_value, Fa
 
 }  // namespace
 
+std::string json_syntax_error(const std::string& text, std::size_t byte, const std::string& what,
+                              std::size_t first_line) {
+  const std::size_t offset = std::min<std::size_t>(byte == 0 ? 0 : byte - 1, text.size());
+  const TextPosition at = position_of(text, offset);
+  std::string reason = what;
+  if (const auto p = reason.find("parse error"); p != std::string::npos)
+    if (const auto colon = reason.find(": ", p); colon != std::string::npos) reason.erase(0, colon + 2);
+  if (reason.rfind("syntax error ", 0) == 0) reason.erase(0, 13);  // "while parsing value - ..."
+  return std::to_string(at.line + first_line - 1) + ":" + std::to_string(at.column) + ": invalid JSON " + reason;
+}
+
 TextPosition position_of(const std::string& text, std::size_t offset) {
   TextPosition p;
   std::size_t line_start = 0;

@@ -27,6 +27,13 @@ void check_json_text(const std::string& text, const std::string& file, std::size
 std::optional<TextPosition> locate_json_value(const std::string& text,
                                               const std::vector<std::string>& path);
 
+// A JSON syntax error as "line:col: invalid JSON: why", from the parser's
+// byte count (the offending character included) and its message, without the
+// library's "[json.exception...] parse error at ..." prefix. `first_line` is
+// the line of the file on which `text` starts.
+std::string json_syntax_error(const std::string& text, std::size_t byte, const std::string& what,
+                              std::size_t first_line = 1);
+
 // "agents[3].path[2]" -> {"agents", "3", "path", "2"}.
 std::vector<std::string> split_json_path(const std::string& where);
 

@@ -7,11 +7,13 @@
 #include "taut/io/plan_file.hpp"
 
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "json_reader.hpp"
 #include "json_scan.hpp"
 #include "taut/core/status.hpp"
 #include "text_file.hpp"
@@ -22,6 +24,8 @@ namespace {
 
 using Json = nlohmann::json;
 using OrderedJson = nlohmann::ordered_json;
+using io_detail::quote;
+using io_detail::Reader;
 
 constexpr const char* kFormat = "taut-plan";
 // Version 2: a stat of a plugin type that backs two or more instances of the
@@ -29,7 +33,6 @@ constexpr const char* kFormat = "taut-plan";
 constexpr int kVersion = 2;
 constexpr int kOldestVersion = 1;
 constexpr std::size_t kMaxDepth = 32;     // a plan file nests 5 levels
-constexpr std::size_t kMaxQuoted = 40;    // characters of a bad value shown in a message
 
 // ---- writing ----------------------------------------------------------------
 
@@ -99,59 +102,6 @@ OrderedJson stats_json(const PlanFile& plan) {
 
 // ---- reading ----------------------------------------------------------------
 
-// A bad value for a message: short scalars as written, the rest described.
-std::string quote(const Json& v) {
-  if (v.is_array()) return "an array of " + std::to_string(v.size());
-  if (v.is_object()) return "an object";
-  if (v.is_binary()) return "an array";
-  std::string s = v.dump(-1, ' ', false, Json::error_handler_t::replace);
-  if (s.size() > kMaxQuoted) s = s.substr(0, kMaxQuoted) + "...";
-  return s;
-}
-
-// Reports "file:line:col: where: what" (the line and column of the value
-// `where` names, when the text shows where it is).
-class Reader {
- public:
-  Reader(std::string file, const std::string& text) : file_(std::move(file)), text_(text) {}
-
-  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    std::string at = file_;
-    if (const auto p = io_detail::locate_json_value(text_, io_detail::split_json_path(where)))
-      at += ":" + std::to_string(p->line) + ":" + std::to_string(p->column);
-    throw Error(Code::InputError, at + ": " + (where.empty() ? "" : where + ": ") + what);
-  }
-  const Json& member(const Json& obj, const char* key, const std::string& where) const {
-    auto it = obj.find(key);
-    if (it == obj.end()) fail(where, std::string("missing \"") + key + "\"");
-    return *it;
-  }
-  int integer(const Json& v, const std::string& where) const {
-    constexpr long long lo = std::numeric_limits<int>::min(), hi = std::numeric_limits<int>::max();
-    if (!v.is_number_integer()) fail(where, "expected an integer, got " + quote(v));
-    if (v.is_number_unsigned() ? v.get<unsigned long long>() > hi
-                               : (v.get<long long>() < lo || v.get<long long>() > hi))
-      fail(where, "integer " + quote(v) + " out of range");
-    return v.get<int>();
-  }
-  double number(const Json& v, const std::string& where) const {
-    if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();  // written for NaN
-    if (!v.is_number()) fail(where, "expected a number, got " + quote(v));
-    return v.get<double>();
-  }
-  Cell cell(const Json& v, const std::string& where, int width, int height) const {
-    if (!v.is_array() || v.size() != 2) fail(where, "expected [x, y], got " + quote(v));
-    const Cell c{integer(v[0], where + "[0]"), integer(v[1], where + "[1]")};
-    if (c.x < 0 || c.y < 0 || c.x >= width || c.y >= height)
-      fail(where, "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ") is outside the " +
-                      std::to_string(width) + "x" + std::to_string(height) + " map");
-    return c;
-  }
-
- private:
-  std::string file_;
-  const std::string& text_;
-};
 
 std::string agent_where(std::size_t i) { return "agents[" + std::to_string(i) + "]"; }
 
@@ -203,17 +153,7 @@ Json parse(const std::string& text, const std::string& file, const Reader& r,
   try {
     return Json::parse(text, on_event);
   } catch (const Json::parse_error& e) {
-    // e.byte counts the characters read, the offending one included.
-    const std::size_t offset = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    std::size_t line = 1, line_start = 0;
-    for (std::size_t i = 0; i < offset; ++i)
-      if (text[i] == '\n') ++line, line_start = i + 1;
-    // nlohmann's message without its "[json.exception...] parse error at ...: " prefix.
-    std::string reason = e.what();
-    if (const auto at = reason.find("parse error"); at != std::string::npos)
-      if (const auto colon = reason.find(": ", at); colon != std::string::npos) reason.erase(0, colon + 2);
-    throw Error(Code::InputError, file + ":" + std::to_string(line) + ":" +
-                                      std::to_string(offset - line_start + 1) + ": " + reason);
+    throw Error(Code::InputError, file + ":" + io_detail::json_syntax_error(text, e.byte, e.what()));
   }
 }
 
@@ -234,7 +174,12 @@ void read_agent(const Reader& r, const Json& a, std::size_t i, std::vector<Traje
   plan.trajectories.push_back(std::move(paths[i]));
 }
 
-void read_stats(const Reader& r, const Json& stats, PlanFile& plan) {
+
+}  // namespace
+
+namespace io_detail {
+
+void read_plan_stats(const Reader& r, const Json& stats, PlanFile& plan) {
   if (!stats.is_object()) r.fail("stats", "expected an object");
   for (const auto& [key, value] : stats.items()) {
     const std::string where = "stats." + key;
@@ -251,7 +196,33 @@ void read_stats(const Reader& r, const Json& stats, PlanFile& plan) {
   }
 }
 
-}  // namespace
+}  // namespace io_detail
+
+std::string map_hash(const Grid& grid) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a 64 offset basis
+  for (int y = 0; y < grid.height(); ++y)
+    for (int x = 0; x < grid.width(); ++x) {
+      h ^= grid.blocked(x, y) ? 1u : 0u;
+      h *= 0x100000001b3ULL;  // FNV-1a 64 prime
+    }
+  char buf[8 + 16 + 1];
+  std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+void check_plan_map(const std::string& plan_path, int width, int height, const std::string& hash,
+                    const Grid& grid, const std::string& grid_name) {
+  if (width != grid.width() || height != grid.height())
+    throw Error(Code::InputError, plan_path + ": plan is for a " + std::to_string(width) + "x" +
+                                      std::to_string(height) + " map, " + grid_name + " is " +
+                                      std::to_string(grid.width()) + "x" + std::to_string(grid.height()));
+  if (hash.empty()) return;  // older plan files record no hash
+  const std::string here = map_hash(grid);
+  if (hash != here)
+    throw Error(Code::InputError, plan_path + ": map " + grid_name +
+                                      " differs from the one the plan was made on (hash " + hash +
+                                      " recorded, " + here + " here)");
+}
 
 std::string plan_to_json(const PlanFile& plan) {
   const std::size_t n = plan.agents.size();
@@ -267,6 +238,7 @@ std::string plan_to_json(const PlanFile& plan) {
   out += ",\n  \"map\": " + dump(OrderedJson(plan.map));
   out += ",\n  \"width\": " + std::to_string(plan.width);
   out += ",\n  \"height\": " + std::to_string(plan.height);
+  if (!plan.map_hash.empty()) out += ",\n  \"map_hash\": " + dump(OrderedJson(plan.map_hash));
   out += ",\n  \"agents\": [";
   for (std::size_t i = 0; i < n; ++i) {
     out += i ? ",\n    " : "\n    ";
@@ -305,6 +277,10 @@ PlanFile read_plan_file(const std::string& path) {
     if (!it->is_string()) r.fail("map", "expected a string, got " + quote(*it));
     plan.map = it->get<std::string>();
   }
+  if (auto it = j.find("map_hash"); it != j.end()) {
+    if (!it->is_string()) r.fail("map_hash", "expected a string, got " + quote(*it));
+    plan.map_hash = it->get<std::string>();
+  }
   plan.width = r.integer(r.member(j, "width", ""), "width");
   plan.height = r.integer(r.member(j, "height", ""), "height");
   if (plan.width <= 0 || plan.height <= 0)
@@ -319,7 +295,7 @@ PlanFile read_plan_file(const std::string& path) {
     if (!ids.insert(plan.agents.back().id).second)
       r.fail(agent_where(i) + ".id", "id " + std::to_string(plan.agents.back().id) + " appears twice");
   }
-  if (auto it = j.find("stats"); it != j.end()) read_stats(r, *it, plan);
+  if (auto it = j.find("stats"); it != j.end()) io_detail::read_plan_stats(r, *it, plan);
   return plan;
 }
 

@@ -5,7 +5,9 @@
 // window, so neither side holds the run in memory.
 //
 // Layout: one text line `taut-plan-compact 1`, one JSON line
-// {"map","width","height","agents":[{"id","radius","start":[x,y]}]}, then
+// {"map","width","height","map_hash","agents":[{"id","radius","start":[x,y]}]}
+// ("map" and "map_hash" as in a plan file, see plan_file.hpp; files without
+// a hash read as before), then
 // binary window blocks: 'W', the window's start time (little-endian f64), and
 // per agent a varint waypoint count followed by its waypoints. A waypoint is
 // a tag byte: 2 = "where the agent ended the previous window, at the window's
@@ -23,6 +25,7 @@
 #include "taut/core/grid.hpp"
 #include "taut/core/trajectory.hpp"
 #include "taut/core/validator.hpp"
+#include "taut/io/plan_file.hpp"
 
 namespace taut {
 
@@ -32,6 +35,7 @@ struct CompactPlanHeader {
   int height = 0;
   std::vector<Agent> agents;
   std::vector<Cell> starts;
+  std::string map_hash;  // map_hash() of the grid; empty: not recorded
 };
 
 // Writes to a temporary file beside `path`; finish() renames it into place,
@@ -60,7 +64,8 @@ class TAUT_API CompactPlanWriter {
 
 class TAUT_API CompactPlanReader {
  public:
-  // Throws Error(InputError) "file: ..." if it is not a compact plan.
+  // Throws Error(InputError) "file:line:col: ..." if it is not a compact plan
+  // or its header is malformed.
   explicit CompactPlanReader(const std::string& path);
   ~CompactPlanReader();
   CompactPlanReader(const CompactPlanReader&) = delete;
@@ -97,6 +102,10 @@ struct CompactValidation {
 // Validates window by window: exact, because every window starts at the time
 // the previous one ends and agents hold still outside their window.
 TAUT_API CompactValidation validate_compact_plan(const Grid& grid, const std::string& path);
+
+// The whole run as one plan (each agent's windows joined; its goal is where
+// it ends, rounded to a cell). Throws Error(InputError) naming `path`.
+TAUT_API PlanFile read_compact_plan(const std::string& path);
 
 // Writes the `taut-plan` JSON form (atomically), holding at most about
 // `memory_bytes` of waypoints at a time (several passes over the compact file).
