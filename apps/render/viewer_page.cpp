@@ -126,10 +126,12 @@ std::string viewer_html(const RenderInput& in, const ViewerOptions& options) {
   }
 
   std::string raw;
-  raw.reserve(12 * n + in.grid.size() + 5 * total);
+  raw.reserve(20 * n + in.grid.size() + 5 * total);
   for (std::size_t i = 0; i < n; ++i) put(raw, static_cast<std::int32_t>(kept[i].size()));
   for (std::size_t i = 0; i < n; ++i) put(raw, plan.agents[i].id);
   for (std::size_t i = 0; i < n; ++i) put(raw, quantise(plan.agents[i].radius, kPositionQuantum));
+  for (std::size_t i = 0; i < n; ++i) put(raw, plan.goals[i].x);
+  for (std::size_t i = 0; i < n; ++i) put(raw, plan.goals[i].y);
   for (int y = 0; y < in.grid.height(); ++y)
     for (int x = 0; x < in.grid.width(); ++x) raw += static_cast<char>(in.grid.blocked(x, y) ? 1 : 0);
   for (int field = 0; field < 3; ++field)
@@ -146,7 +148,7 @@ std::string viewer_html(const RenderInput& in, const ViewerOptions& options) {
 
   nlohmann::json meta;
   meta["format"] = "taut-viewer";
-  meta["version"] = 1;
+  meta["version"] = 2;
   meta["map"] = plan.map;
   meta["width"] = in.grid.width();
   meta["height"] = in.grid.height();

@@ -2,7 +2,8 @@
 // The HTML viewer: one self-contained page (apps/render/viewer.html,
 // embedded at build time) with the plan packed into it. The plan travels as
 // base64 of zlib-compressed bytes: little-endian int32 arrays of each agent's
-// waypoint count, id and radius (x pq); the map, one byte per cell (1 =
+// waypoint count, id, radius (x pq), goal column and goal row (cells); the
+// map, one byte per cell (1 =
 // blocked); then, as zigzag LEB128 varints, over all waypoints agent by
 // agent, the deltas of t (x tq, from t0), then of x, then of y (x pq).
 // Deltas of quantised values are small and compress well.

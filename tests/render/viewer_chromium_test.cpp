@@ -91,6 +91,20 @@ TEST_F(Viewer, ConflictsAreRedAtTheirTime) {
   EXPECT_EQ(count_near(img, px(0), px(0), 14, is_red), 0);
 }
 
+TEST_F(Viewer, GoalsAreOpenSquaresInTheAgentsColour) {
+  TempDir dir("taut_viewer");
+  const std::string html = dir.file("plan.html");
+  ASSERT_EQ(taut_cli("render " + kPlan + " --map " + kMap + " --out " + html + " -q").code, 0);
+  const std::string shot = dir.file("goals.png");
+  ASSERT_EQ(open(html, "t=0&cell=20&trail=0", shot).value("ready", false), true);
+  const Image img = read_png(shot);
+  // At t = 0 agent 10 stands at (0, 0); its goal (6, 0) is outlined, its centre left as floor.
+  const int r = static_cast<int>(std::lround(0.35 * kCell));
+  EXPECT_GT(count_near(img, px(6), px(0), r + 1, is_agent_colour), 4 * r) << "no goal square at (6, 0)";
+  EXPECT_TRUE(near(img.at(px(6), px(0)), render::kFreeColor, 3)) << "the goal square is open";
+  EXPECT_EQ(count_near(img, px(3), px(0), r, is_agent_colour), 0) << "nothing between start and goal";
+}
+
 TEST_F(Viewer, MakesNoNetworkRequest) {
   TempDir dir("taut_viewer");
   const std::string html = dir.file("plan.html");

@@ -63,13 +63,13 @@ Packed unpack(const std::string& page) {
             Z_OK);
   EXPECT_EQ(size, raw.size());
   const auto* bytes = reinterpret_cast<const unsigned char*>(raw.data());
-  p.ints.resize(3 * n);
+  p.ints.resize(5 * n);  // counts, ids, radii, goal columns, goal rows
   for (std::size_t k = 0; k < p.ints.size(); ++k) {
     const unsigned char* b = bytes + 4 * k;
     p.ints[k] = static_cast<std::int32_t>(b[0] | b[1] << 8 | b[2] << 16 | static_cast<unsigned>(b[3]) << 24);
   }
-  p.map = raw.substr(12 * n, cells);
-  std::size_t at = 12 * n + cells;
+  p.map = raw.substr(20 * n, cells);
+  std::size_t at = 20 * n + cells;
   const auto varint = [&] {  // zigzag LEB128
     std::uint64_t u = 0;
     for (int shift = 0;; shift += 7) {
@@ -109,6 +109,8 @@ TEST(ViewerPage, PackedPlanDecodesToThePlan) {
   for (std::size_t i = 0; i < n; ++i) {
     EXPECT_EQ(p.ints[n + i], in.plan.agents[i].id);
     EXPECT_NEAR(p.ints[2 * n + i] / 256.0, in.plan.agents[i].radius, 1.0 / 256);
+    EXPECT_EQ(p.ints[3 * n + i], in.plan.goals[i].x) << "agent " << i;  // the goals travel, column and row
+    EXPECT_EQ(p.ints[4 * n + i], in.plan.goals[i].y) << "agent " << i;
     Trajectory decoded{p.paths[i]};
     for (double t = -1.0; t <= 7.0; t += 0.125) {
       const Vec2 want = in.plan.trajectories[i].at(t), got = decoded.at(t);
