@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <filesystem>
 #include <regex>
 
 #include "common/io_helpers.hpp"
@@ -88,6 +89,26 @@ TEST(MapfVis, PlanWritesTheRawGridPlan) {
       EXPECT_TRUE(grid.free(paths[i][s].x, paths[i][s].y));
     }
   }
+}
+
+TEST(MapfVis, DashOutWritesThePlanToStandardOutput) {
+  TempDir dir("taut_mapf_vis");
+  // A 9 x 4 map (not square) with a wall in the middle.
+  const std::string map = dir.write("m.map", "type octile\nheight 4\nwidth 9\nmap\n.........\n....@....\n"
+                                             "....@....\n.........\n");
+  const std::string query = "plan --map " + map + " --random 3 --seed 5 --format mapf-vis";
+  // Standard error is dropped: what is left is standard output alone.
+  const CliResult out = run("( cd " + dir.path().string() + " && " + TAUT_CLI + " " + query + " --out - 2>/dev/null )");
+  ASSERT_EQ(out.code, 0) << out.output;
+  ASSERT_EQ(taut_cli(query + " -q --out " + dir.file("plan.txt")).code, 0);
+  EXPECT_EQ(out.output, slurp(dir.file("plan.txt")));  // the plan, and nothing else (no summary)
+  EXPECT_TRUE(std::regex_search(out.output, std::regex(R"(^0:(\(\d,\d\),){3}\n)"))) << out.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("-")));
+  // The summary still comes, on standard error.
+  const CliResult err = run("( " + std::string(TAUT_CLI) + " " + query + " --out - >/dev/null )");
+  EXPECT_TRUE(contains(err.output, "solved: 3 agents")) << err.output;
+  // A JSON plan cannot go to standard output.
+  EXPECT_EQ(taut_cli("plan --map " + map + " --random 3 --out -").code, 33);
 }
 
 }  // namespace

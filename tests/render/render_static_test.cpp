@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <regex>
 #include <set>
@@ -13,6 +14,7 @@
 #include "render/picture_layout.hpp"
 #include "render/render_test_support.hpp"
 #include "taut/io/movingai.hpp"
+#include "taut/io/plan_file.hpp"
 
 namespace taut::test_support {
 namespace {
@@ -274,6 +276,127 @@ TEST(RenderPng, PixelsShowAgentsWallsFloorAndConflicts) {
   EXPECT_GT(count_near(img, px(9 - kContact + 0.45), py(5), 1, is_red), 0);
   EXPECT_EQ(count_near(img, px(0), py(0), 8, is_red), 0);
   EXPECT_EQ(count_near(img, px(10), py(6), 8, is_red), 0);
+}
+
+TEST(RenderCli, APngPastThePixelBoundIsAUsageErrorNamingTheFlag) {
+  TempDir dir("taut_render_cli");
+  // A 256 x 192 map (not square) with one agent: --scale 120 would be 30720 x 23040+ pixels.
+  std::string map = "type octile\nheight 192\nwidth 256\nmap\n";
+  for (int y = 0; y < 192; ++y) map += std::string(256, '.') + "\n";
+  dir.write("big.map", map);
+  PlanFile p;
+  p.map = "big.map";
+  p.width = 256;
+  p.height = 192;
+  p.agents = {{0, 0.35}};
+  p.starts = {{0, 0}};
+  p.goals = {{3, 2}};
+  p.trajectories = {Trajectory{{{0, 0, 0}, {3, 3, 2}}}};
+  write_plan_file(p, dir.file("big.json"));
+  CliResult r = taut_cli("render " + dir.file("big.json") + " --scale 120 --out " + dir.file("big.png"));
+  EXPECT_EQ(r.code, 33) << r.output;
+  EXPECT_TRUE(contains(r.output, "--scale 120")) << r.output;
+  EXPECT_TRUE(contains(r.output, std::to_string(render::kMaxPngPixels))) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("big.png")));
+  // The scale it advises fits.
+  const std::size_t at = r.output.find("give --scale ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const int fits = std::stoi(r.output.substr(at + 13));
+  EXPECT_GT(fits, 1);
+  EXPECT_LT(fits, 120);
+  r = taut_cli("render " + dir.file("big.json") + " --scale " + std::to_string(fits) + " -q --out " + dir.file("big.png"));
+  EXPECT_EQ(r.code, 0) << r.output;
+  const Image img = read_png(dir.file("big.png"));
+  EXPECT_LE(static_cast<std::int64_t>(img.width) * img.height, render::kMaxPngPixels);
+  EXPECT_GE(img.width, 256 * fits);
+  // An SVG holds no pixels: any scale in range is drawn.
+  EXPECT_EQ(taut_cli("render " + dir.file("big.json") + " --scale 120 -q --out " + dir.file("big.svg")).code, 0);
+}
+
+TEST(RenderCli, FromAndToMustBeTimesInsideThePlan) {
+  TempDir dir("taut_render_cli");
+  const std::string out = " --out " + dir.file("p.html");
+  struct Case {
+    std::string flags, says;
+  };
+  // The fixture's plan runs from t = 0 to t = 6.
+  for (const Case& c : std::vector<Case>{{"--from nan", "--from nan: is not a number"},
+                                         {"--to nan", "--to nan: is not a number"},
+                                         {"--from inf", "must be a finite time"},
+                                         {"--from 7", "--from 7 is after the plan ends (the plan runs from t = 0 to 6)"},
+                                         {"--to -1", "--to -1 is before the plan starts"},
+                                         {"--from 20 --to 30", "is after the plan ends"},
+                                         {"--from 4 --to 3", "--from 4 must not be after --to 3"}}) {
+    const CliResult r = taut_cli("render " + kPlan + " --map " + kMap + " " + c.flags + out);
+    EXPECT_EQ(r.code, 33) << c.flags << ": " << r.output;
+    EXPECT_TRUE(contains(r.output, c.says)) << c.flags << ": " << r.output << "\n  should say: " << c.says;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+  EXPECT_TRUE(dir.listing().empty());
+  // A window that overlaps the run is drawn, even when it reaches past either end.
+  EXPECT_EQ(taut_cli("render " + kPlan + " --map " + kMap + " --from -2 --to 1 -q" + out).code, 0);
+  EXPECT_EQ(taut_cli("render " + kPlan + " --map " + kMap + " --from 6 -q" + out).code, 0);
+}
+
+TEST(RenderSvg, TitleAndLegendSayWhatThePictureShows) {
+  TempDir dir("taut_render_svg");
+  const std::string raw = dir.write("raw.txt", "0:(0,0),(10,6),(5,5),(9,5),\n1:(1,1),(10,6),(6,5),(8,5),\n");
+  const auto svg = render_svg(dir, kPlan, "--raw " + raw);
+  const auto titles = with_class(svg, "title");
+  ASSERT_EQ(titles.size(), 1u);
+  EXPECT_EQ(titles[0].name, "text");
+  EXPECT_EQ(titles[0].text, "bay-12x7.map: 4 agents, t = 0 to 6, 1 conflict");
+  EXPECT_LT(titles[0].num("y"), -0.5);  // above the map
+  std::vector<std::string> labels;
+  for (const Element& e : with_class(svg, "legend")) {
+    if (e.name == "text") labels.push_back(e.text);
+    // Below the map (rows end at 6.5) and inside the page.
+    if (e.name == "text") EXPECT_GT(e.num("y"), 6.5) << e.text;
+    if (e.name == "circle") EXPECT_GT(e.num("cy"), 6.5);
+  }
+  for (const char* label : {"agent at its start", "goal", "trajectory", "raw grid path", "conflict (first contact)",
+                            "blocked cell", "one colour per agent"})
+    EXPECT_NE(std::find(labels.begin(), labels.end(), label), labels.end()) << label;
+  // The legend's conflict mark is red like the conflicts, its wall mark the walls' grey.
+  bool red_ring = false, grey_block = false;
+  for (const Element& e : with_class(svg, "legend")) {
+    red_ring |= e.name == "circle" && e.get("stroke") == render::kConflictColor.hex();
+    grey_block |= e.name == "rect" && e.get("fill") == render::kBlockedColor.hex();
+  }
+  EXPECT_TRUE(red_ring && grey_block);
+  // Without --raw the legend has no raw entry; a name with XML specials is escaped.
+  std::string plan = slurp(kPlan);
+  plan.replace(plan.find("\"bay-12x7.map\""), 14, "\"a<b>&c.map\"");
+  const auto plain = render_svg(dir, dir.write("named.json", plan));
+  for (const Element& e : with_class(plain, "legend")) EXPECT_NE(e.text, "raw grid path");
+  ASSERT_EQ(with_class(plain, "title").size(), 1u);
+  EXPECT_EQ(with_class(plain, "title")[0].text.rfind("a&lt;b&gt;&amp;c.map: 4 agents", 0), 0u);
+}
+
+TEST(RenderPng, TitleAboveAndLegendBelowTheMap) {
+  TempDir dir("taut_render_png");
+  const std::string out = dir.file("plan.png");
+  ASSERT_EQ(taut_cli("render " + kPlan + " --map " + kMap + " --scale 10 -q --out " + out).code, 0);
+  const Image img = read_png(out);
+  const render::PictureLayout layout = render::lay_out(fixture_input(), 10);
+  ASSERT_EQ(img.width, layout.width);
+  ASSERT_GT(layout.map_y, 0);
+  const auto dark = [](render::Rgb c) { return c.r < 90 && c.g < 90 && c.b < 90; };
+  int title_ink = 0, legend_red = 0, legend_ink = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const bool above = y < layout.map_y, below = y >= layout.map_y + 70;
+      title_ink += above && dark(img.at(x, y));
+      legend_ink += below && dark(img.at(x, y));
+      legend_red += below && is_red(img.at(x, y));
+    }
+  EXPECT_GT(title_ink, 100) << "no title text above the map";
+  EXPECT_GT(legend_ink, 200) << "no legend text below the map";
+  EXPECT_GT(legend_red, 10) << "no red conflict mark in the legend";
+  // Around the map the page has its own colour; the map's corner cell is floor.
+  EXPECT_TRUE(near(img.at(0, img.height - 1), render::kPageColor, 0));
+  EXPECT_TRUE(near(img.at(layout.map_x + 115, layout.map_y + 5), render::kFreeColor, 0));  // cell (11, 0)
 }
 
 }  // namespace

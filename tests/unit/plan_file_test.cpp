@@ -370,3 +370,74 @@ TEST(AtomicWrite, RelativePathAndFileMode) {
   const auto perms = fs::status(dir.file("here.txt")).permissions();
   EXPECT_EQ(static_cast<unsigned>(perms), 0666u & ~static_cast<unsigned>(mask));
 }
+
+// ---- the map a plan was made on ------------------------------------------------
+
+namespace {
+
+// A 7 x 4 map (not square) with a wall cell at (5, 1).
+Grid walled_grid() {
+  Grid g(7, 4);
+  g.set_blocked(5, 1, true);
+  return g;
+}
+
+}  // namespace
+
+TEST(PlanMap, HashIsWrittenAndReadBack) {
+  TempDir dir("taut_plan_file");
+  PlanFile p = sample_plan();
+  p.map_hash = map_hash(walled_grid());
+  EXPECT_EQ(p.map_hash.rfind("fnv1a64:", 0), 0u) << p.map_hash;
+  EXPECT_EQ(p.map_hash.size(), 8u + 16u) << p.map_hash;
+  EXPECT_EQ(nlohmann::json::parse(plan_to_json(p))["map_hash"], p.map_hash);
+  write_plan_file(p, dir.file("plan.json"));
+  EXPECT_EQ(read_plan_file(dir.file("plan.json")).map_hash, p.map_hash);
+  // A file without a hash (as older versions wrote) still reads, with none.
+  EXPECT_EQ(read_plan_file(kFixtures + "two_agents.plan.json").map_hash, "");
+  EXPECT_TRUE(contains(input_error([&] { read_plan_file(dir.write("h.json", edited("\"width\"", "\"map_hash\": 5, \"width\""))); }),
+                       "map_hash: expected a string"));
+}
+
+TEST(PlanMap, HashTellsApartMapsOfOneSizeAndNotTheirSources) {
+  const Grid a = walled_grid();
+  Grid b = walled_grid();
+  EXPECT_EQ(map_hash(a), map_hash(b));
+  b.name = "another name";  // names do not count, cells do
+  EXPECT_EQ(map_hash(a), map_hash(b));
+  b.set_blocked(5, 1, false);
+  b.set_blocked(1, 1, true);  // one wall moved
+  EXPECT_NE(map_hash(a), map_hash(b));
+  Grid c(4, 7);  // the transposed size with the transposed wall
+  c.set_blocked(1, 5, true);
+  EXPECT_NE(map_hash(a), map_hash(c));
+}
+
+TEST(PlanMap, ADifferentMapIsRefusedWithBothHashes) {
+  const Grid made_on = walled_grid();
+  Grid other = walled_grid();
+  other.set_blocked(0, 3, true);
+  const std::string hash = map_hash(made_on);
+  EXPECT_NO_THROW(check_plan_map("p.json", 7, 4, hash, made_on, "m.map"));
+  const std::string msg = input_error([&] { check_plan_map("p.json", 7, 4, hash, other, "m.map"); });
+  EXPECT_EQ(msg.rfind("p.json: map m.map differs from the one the plan was made on (hash " + hash, 0), 0u) << msg;
+  EXPECT_TRUE(contains(msg, map_hash(other))) << msg;
+  // No hash recorded (an older file): only the size is checked.
+  EXPECT_NO_THROW(check_plan_map("p.json", 7, 4, "", other, "m.map"));
+  EXPECT_TRUE(contains(input_error([&] { check_plan_map("p.json", 4, 7, "", other, "m.map"); }),
+                       "plan is for a 4x7 map, m.map is 7x4"));
+}
+
+TEST(PlanFile, SyntaxErrorsCarryNoLibraryText) {
+  TempDir dir("taut_plan_file");
+  for (const std::string& text : {edited("\"version\": 1", "\"version\" 1"), edited("\"agents\"", "agents"),
+                                  slurp(kFixtures + "two_agents.plan.json").substr(0, 90)}) {
+    const std::string path = dir.write("bad.json", text);
+    const std::string msg = input_error([&] { read_plan_file(path); });
+    EXPECT_EQ(msg.rfind(path + ":", 0), 0u) << msg;
+    EXPECT_TRUE(contains(msg, "invalid JSON")) << msg;
+    EXPECT_FALSE(contains(msg, "json.exception")) << msg;
+    EXPECT_FALSE(contains(msg, "parse error at")) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+}
