@@ -160,6 +160,18 @@ TEST(PlanMap, RenderTakesAPipelinesGraphStageLikeValidate) {
   EXPECT_EQ(taut_cli("validate " + dir.file("p.json") + " --config " + other).code, 30);
 }
 
+TEST(PlanMap, APlanOnAnOctoMapSliceAsksForTheConfig) {
+  TempDir dir("taut_plan_map");
+  const std::string map = dir.write("bay.map", map_text(2));
+  write_plan_file(plan_on("building.bt", read_movingai_map(map)), dir.file("plan.json"));
+  for (const std::string& cmd : {"render " + dir.file("plan.json") + " --out " + dir.file("p.svg"),
+                                 "validate " + dir.file("plan.json")}) {
+    const CliResult r = taut_cli(cmd);
+    EXPECT_EQ(r.code, 33) << r.output;
+    EXPECT_TRUE(contains(r.output, "a slice of building.bt: give --config")) << r.output;
+  }
+}
+
 TEST(PlanMap, ValidateShowMustNotBeNegative) {
   TempDir dir("taut_plan_map");
   const std::string map = dir.write("bay.map", map_text(2));

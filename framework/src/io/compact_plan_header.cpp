@@ -41,7 +41,8 @@ std::string compact_header_json(const CompactPlanHeader& header) {
 
 CompactPlanHeader parse_compact_header(const std::string& line, const std::string& path) {
   // A newline in front puts every position the readers report on line 2.
-  const std::string text = "\n" + line;
+  std::string text(1, '\n');
+  text += line;
   const Json j = parse_line(text, path);
   const Reader r(path, text);
   if (!j.is_object()) r.fail("", "header: expected a JSON object");
