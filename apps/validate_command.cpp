@@ -2,6 +2,7 @@
 // The grid comes from --map (a MovingAI file), from a pipeline's graph stage
 // (--config, e.g. an OctoMap slice), the same way `taut plan` built it, or
 // from the map the plan records; it must be the plan's map (size and hash).
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -13,6 +14,7 @@
 #include "taut/core/status.hpp"
 #include "taut/core/validator.hpp"
 #include "taut/io/plan_file.hpp"
+#include "validate_floor.hpp"
 
 namespace taut::cli {
 
@@ -22,9 +24,28 @@ struct ValidateOptions {
   std::string plan;
   PlanMapOptions grid;
   int show = 10;
+  std::string events;         // --events FILE: the floor as it changed during the run
+  double leave_within = 30.0;
 };
 
+int check_run(const ValidateOptions& o);
+
+// The exact check, then (with --events) the check against the changing floor.
 int run_validate(const ValidateOptions& o) {
+  if (!(o.leave_within >= 0.0) || !std::isfinite(o.leave_within))
+    return report_error(static_cast<int>(Code::UsageError), "validate: --leave-within must be a number >= 0");
+  if (o.events.empty() && o.leave_within != 30.0)
+    return report_error(static_cast<int>(Code::UsageError), "validate: --leave-within goes with --events FILE");
+  const int code = check_run(o);
+  if (code != 0 || o.events.empty()) return code;
+  std::string recorded;
+  if (is_compact_plan(o.plan)) recorded = CompactPlanReader(o.plan).header().map;
+  else recorded = read_plan_file(o.plan).map;
+  const PlanGrid g = load_plan_grid("validate", o.plan, recorded, o.grid);
+  return validate_floor(o.plan, g.grid, o.events, o.leave_within, o.show);
+}
+
+int check_run(const ValidateOptions& o) {
   if (o.show < 0)
     return report_error(static_cast<int>(Code::UsageError),
                         "validate: --show " + std::to_string(o.show) + ": must be 0 or more");
@@ -82,6 +103,11 @@ void add_validate_command(CLI::App& app, int& exit_code) {
                   "a pipeline TOML whose graph stage builds the plan's grid (e.g. configs/octomap.toml)");
   add_plugin_path_option(cmd, o->grid.plugin_paths);
   cmd->add_option("--show", o->show, "how many problems to list (default 10)");
+  cmd->add_option("--events", o->events,
+                  "a run's events file (taut run --events): also check that no agent enters a closed cell, "
+                  "one caught in a closing cell gets out, and a broken-down agent stays put");
+  cmd->add_option("--leave-within", o->leave_within,
+                  "with --events: steps an agent caught in a closing cell has to get out (default 30)");
   cmd->callback([o, &exit_code] { exit_code = run_validate(*o); });
 }
 
