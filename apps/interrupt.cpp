@@ -3,6 +3,8 @@
 
 #include <csignal>
 
+#include "taut/io/input_file.hpp"
+
 namespace taut::cli {
 
 namespace {
@@ -29,6 +31,7 @@ void install() {
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
   sigprocmask(SIG_UNBLOCK, &set, nullptr);
+  set_input_cancel_flag(&g_interrupted);  // Ctrl-C also stops a long read
 }
 
 }  // namespace

@@ -71,6 +71,7 @@ void keep_freed_memory() {
 
 int run_lifelong(const RunOptions& o) {
   keep_freed_memory();
+  (void)interrupt_flag();  // Ctrl-C from the start: it also stops reading a long input
   if (!o.problem.empty() && !o.map.empty())
     fail(Code::UsageError, "run: give either --problem P.json or --map M.map, not both");
   // Without --tasks, the config's [tasks] table (a custom source) serves the map.
@@ -110,8 +111,9 @@ int run_lifelong(const RunOptions& o) {
 
   std::vector<CellId> starts;
   if (lorr) {
-    starts = read_lorr_agents(lorr->agent_file, grid);
-    const int want = o.agents.value_or(std::min<int>(lorr->team_size, int(starts.size())));
+    // --agents overrides teamSize; without it, the agents file must hold teamSize agents.
+    starts = o.agents ? read_lorr_agents(lorr->agent_file, grid) : read_lorr_starts(*lorr, grid);
+    const int want = o.agents.value_or(int(starts.size()));
     if (want < int(starts.size())) starts.resize(std::size_t(want));
     else if (want > int(starts.size())) draw_starts(grid, starts, want, o.seed);
   } else {
@@ -120,7 +122,7 @@ int run_lifelong(const RunOptions& o) {
   std::vector<Agent> agents;
   for (std::size_t i = 0; i < starts.size(); ++i) agents.push_back({int(i), c.pipeline.settings().radius});
   const std::int64_t steps = o.steps.value_or(c.steps);
-  if (Status st = c.source->start({&grid, map, agents.size(), o.seed}); !st.ok()) fail(st.code, st.message);
+  if (Status st = c.source->start({&grid, map, agents.size(), o.seed, starts}); !st.ok()) fail(st.code, st.message);
 
   // Outputs: compact unless the name ends in .json (converted at the end).
   const bool json = o.out.size() > 5 && o.out.substr(o.out.size() - 5) == ".json";

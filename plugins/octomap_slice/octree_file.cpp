@@ -15,6 +15,7 @@
 #include <octomap/AbstractOcTree.h>
 
 #include "taut/core/status.hpp"
+#include "taut/io/input_file.hpp"
 #include "taut/io/memory_limit.hpp"
 
 namespace taut::octomap_slice {
@@ -229,13 +230,7 @@ OctreeFile load_octree(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) fail(path, "no such file");
   if (std::filesystem::is_directory(path, ec)) fail(path, "is a directory, not an OctoMap file");
-  if (const auto size = std::filesystem::file_size(path, ec); !ec) check_memory(path, size, "the file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open for reading");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (in.bad()) fail(path, "cannot read");
-  return parse_octree(std::move(bytes).str(), path);
+  return parse_octree(read_input_file(path, Code::InputError), path);
 }
 
 OctreeFile parse_octree(const std::string& bytes, const std::string& label) {

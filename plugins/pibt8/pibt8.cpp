@@ -9,6 +9,7 @@
 #include "move_table.hpp"
 #include "priorities.hpp"
 #include "refiner.hpp"
+#include "taut/io/memory_limit.hpp"
 #include "taut/plugin/descriptor.hpp"
 
 namespace taut::pibt8 {
@@ -75,12 +76,13 @@ Status Pibt8Generator::configure(const Params& params) {
   if (nodes < 0)
     params.fail("max_nodes",
                 "must be >= 0 (0 picks a cap from search_mb), not " + std::to_string(nodes));
-  const double search_mb = params.get_double("search_mb", options_.search_mb);
+  // Budgets in MB: finite and at most kMaxBudgetMb, so that bytes fit 64 bits.
+  const std::string mb_range = "must be a number of MB in [0, " + std::to_string(std::int64_t(kMaxBudgetMb)) + "]";
+  const double search_mb = params.get_double("search_mb", options_.search_mb, 0.0, kMaxBudgetMb, mb_range);
   if (!(search_mb > 0.0)) params.fail("search_mb", "must be > 0");
-  options_.table_threads = static_cast<int>(params.get_int("table_threads", options_.table_threads));
-  if (options_.table_threads < 0) params.fail("table_threads", "must be >= 0 (0: one per core)");
-  const double cache_mb = params.get_double("table_cache_mb", options_.table_cache_mb);
-  if (!(cache_mb >= 0.0)) params.fail("table_cache_mb", "must be >= 0");
+  options_.table_threads = static_cast<int>(params.get_int("table_threads", options_.table_threads, 0, 4096,
+                                                           "must be in [0, 4096] (0: one per core)"));
+  const double cache_mb = params.get_double("table_cache_mb", options_.table_cache_mb, 0.0, kMaxBudgetMb, mb_range);
   options_.connectivity = int(conn);
   options_.search = search == "lacam" ? Search::Lacam : Search::None;
   options_.max_steps = cap;

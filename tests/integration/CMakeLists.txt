@@ -66,3 +66,7 @@ endif()
 taut_add_test(integration_bench_test SOURCES bench_cli_test.cpp
               LIBRARIES nlohmann_json::nlohmann_json taut_test_support)
 add_dependencies(integration_bench_test taut_cli)
+
+# Devices and FIFOs as inputs: refused at once (timeout and memory cap in the test).
+taut_add_test(integration_input_file_cli_test SOURCES input_file_cli_test.cpp)
+add_dependencies(integration_input_file_cli_test taut_cli)

@@ -161,7 +161,7 @@ TEST_F(RunCli, TwoAgentsOnOneCell) {
 
 TEST_F(RunCli, TaskWithNoErrands) {
   expect_clean_failure(taut("run --problem " + problem("2\n0\n1\n", "2\n5\n,\n") + outputs()), 30,
-                       "t.tasks:3: a task with no errands");
+                       "t.tasks:3: an empty location");
   const std::string timed = write("timed.txt", "0 1,0\n4\n");
   expect_clean_failure(taut("run --map " + kMap + " --agents 2 --tasks " + timed + outputs()), 30,
                        "timed.txt:2: a task with no errands");
@@ -196,6 +196,95 @@ TEST_F(RunCli, ReplanEveryLongerThanWindow) {
                                             "[pipeline]\nstages = [\"generator\"]\n[generator]\ntype = \"pibt8\"\n");
   expect_clean_failure(taut("run --config " + cfg + " --map " + kMap + " --agents 2 --tasks random" + outputs()), 31,
                        "bad.toml:3:");
+}
+
+TEST_F(RunCli, LorrTaskLineWithAnEmptyLocation) {
+  for (const std::string line : {"5,,6", "5,6,", ",5"})
+    expect_clean_failure(taut("run --problem " + problem("2\n0\n1\n", "2\n7\n" + line + "\n") + outputs()), 30,
+                         "t.tasks:3: an empty location in '" + line + "'");
+}
+
+TEST_F(RunCli, LorrDuplicateKeyIsRefused) {
+  const std::string p = problem("2\n0\n1\n", "1\n5\n", "\"teamSize\": 2,\n\"teamSize\": 1,\n");
+  expect_clean_failure(taut("run --problem " + p + outputs()), 30, "p.json:6:1: key \"teamSize\" appears twice");
+}
+
+TEST_F(RunCli, LorrTeamSizeLargerThanTheAgentsFile) {
+  const std::string p = problem("2\n0\n1\n", "1\n5\n", "\"teamSize\": 3,\n");
+  expect_clean_failure(taut("run --problem " + p + outputs()), 30,
+                       "p.json:5: teamSize 3 but the agents file a.agents lists 2 agents");
+}
+
+TEST_F(RunCli, LorrTeamSizeIsCheckedBeforeItIsNarrowed) {
+  // 2^32 + 2 would be 2 as a 32-bit int, the agents file's count.
+  const std::string p = problem("2\n0\n1\n", "1\n5\n", "\"teamSize\": 4294967298,\n");
+  expect_clean_failure(taut("run --problem " + p + outputs()), 30, "p.json:5: teamSize 4294967298 must be in [1, ");
+  const std::string q = problem("2\n0\n1\n", "1\n5\n", "\"teamSize\": -4294967294,\n");
+  expect_clean_failure(taut("run --problem " + q + outputs()), 30, "p.json:5: teamSize -4294967294 must be in [1, ");
+}
+
+TEST_F(RunCli, TimedTaskCellIsCheckedBeforeItIsNarrowed) {
+  // 2^32 + 1 would be column 1 as a 32-bit int.
+  const std::string timed = write("timed.txt", "0 4294967297,1\n");
+  expect_clean_failure(taut("run --map " + kMap + " --agents 2 --tasks " + timed + outputs()), 30,
+                       "timed.txt:1: cell (4294967297, 1) is outside the 14x6 map");
+  const std::string rows = write("rows.txt", "0 1,-4294967295\n");
+  expect_clean_failure(taut("run --map " + kMap + " --agents 2 --tasks " + rows + outputs()), 30,
+                       "rows.txt:1: cell (1, -4294967295) is outside the 14x6 map");
+}
+
+TEST_F(RunCli, TableCacheMustBeAFiniteNumberOfMegabytes) {
+  for (const std::string v : {"inf", "-inf", "nan", "-1.0", "0.0", "1e300"}) {
+    const std::string cfg = write("cache.toml", "[runner]\ntable_cache_mb = " + v + "\n[tasks]\ntype = \"random\"\n"
+                                                "[pipeline]\nstages = [\"generator\"]\n[generator]\ntype = \"pibt8\"\n");
+    expect_clean_failure(taut("run --config " + cfg + " --map " + kMap + " --agents 2 --tasks random" + outputs()),
+                         31, "cache.toml:2:1: runner.table_cache_mb: must be a number of MB in (0, ");
+  }
+}
+
+TEST_F(RunCli, RunnerIntegersAreCheckedBeforeTheyAreNarrowed) {
+  // 2^32 + 3 would be 3 as a 32-bit int, a valid window / stall / connectivity.
+  for (const std::string key : {"window", "stall_steps", "escape_for", "escape_steps", "replan_every"}) {
+    const std::string cfg = write("big.toml", "[runner]\n" + key + " = 4294967299\n[tasks]\ntype = \"random\"\n"
+                                              "[pipeline]\nstages = [\"generator\"]\n[generator]\ntype = \"pibt8\"\n");
+    expect_clean_failure(taut("run --config " + cfg + " --map " + kMap + " --agents 2 --tasks random" + outputs()),
+                         31, "big.toml:2:1: runner." + key + ": ");
+  }
+  const std::string cfg = write("conn.toml", "[runner]\nconnectivity = 4294967300\n[tasks]\ntype = \"random\"\n"
+                                             "[pipeline]\nstages = [\"generator\"]\n[generator]\ntype = \"pibt8\"\n");
+  expect_clean_failure(taut("run --config " + cfg + " --map " + kMap + " --agents 2 --tasks random" + outputs()), 31,
+                       "conn.toml:2:1: runner.connectivity: must be 4 or 8");
+}
+
+TEST_F(RunCli, ProblemInTheConfigMustBeAString) {
+  const std::string cfg = write("p.toml", "[runner]\nproblem = 5\n[tasks]\ntype = \"random\"\n"
+                                          "[pipeline]\nstages = [\"generator\"]\n[generator]\ntype = \"pibt8\"\n");
+  expect_clean_failure(taut("run --config " + cfg + outputs()), 31, "p.toml:2:11: runner.problem: must be a string");
+}
+
+TEST_F(RunCli, TasksNoAgentCanReachAreCountedOnceAtLoad) {
+  // Cell 10 (column 3, row 1) is walled in; the agents start outside.
+  const std::string map = write("pocket.map", "type octile\nheight 4\nwidth 7\nmap\n..@@@..\n..@.@..\n..@@@..\n.......\n");
+  write("a.agents", "2\n0\n1\n");
+  write("t.tasks", "3\n10\n5\n13,10\n");
+  const std::string p = write("p.json", "{\"mapFile\": \"" + fs::absolute(map).string() +
+                                            "\", \"agentFile\": \"a.agents\", \"taskFile\": \"t.tasks\", "
+                                            "\"teamSize\": 2, \"numTasksReveal\": 1.5}\n");
+  const CliRun r = taut("run --problem " + p + " --steps 6 -q");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string warning = "t.tasks: 2 of 3 tasks have an errand that no agent can reach";
+  const std::size_t at = r.output.find(warning);
+  EXPECT_NE(at, std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find(warning, at + 1), std::string::npos) << r.output;
+  // Timed tasks too; a task inside the reachable part alone gets no warning.
+  const std::string timed = write("timed.txt", "0 3,1\n2 5,0\n");
+  const CliRun t = taut("run --map " + map + " --agents 2 --tasks " + timed + " --steps 4 -q");
+  ASSERT_EQ(t.code, 0) << t.output;
+  EXPECT_NE(t.output.find("timed.txt: 1 of 2 tasks have an errand"), std::string::npos) << t.output;
+  const std::string fine = write("fine.txt", "0 5,0\n");
+  const CliRun f = taut("run --map " + map + " --agents 2 --tasks " + fine + " --steps 4 -q");
+  ASSERT_EQ(f.code, 0) << f.output;
+  EXPECT_EQ(f.output.find("no agent can reach"), std::string::npos) << f.output;
 }
 
 }  // namespace

@@ -2,11 +2,13 @@
 
 #include <charconv>
 #include <filesystem>
+#include <limits>
 #include <unordered_map>
 
 #include <nlohmann/json.hpp>
 
 #include "taut/core/status.hpp"
+#include "json_scan.hpp"
 #include "text_file.hpp"
 
 namespace taut {
@@ -14,6 +16,10 @@ namespace taut {
 namespace {
 
 using io_detail::input_error;
+
+constexpr std::size_t kMaxDepth = 16;  // a problem file is one flat object
+constexpr std::int64_t kMaxTeamSize = std::numeric_limits<int>::max();
+constexpr double kMaxTasksReveal = 1000.0;  // tasks revealed per agent
 
 // Line (1-based) of the first `"key"` in the text, else 1.
 int line_of_key(const std::string& text, const std::string& key) {
@@ -59,6 +65,9 @@ CellId location(const std::string& path, int line, std::string_view word, const 
 
 LorrProblem read_lorr_problem(const std::string& path) {
   const std::string text = io_detail::read_text_file(path);
+  // Duplicate keys (the parser would keep the last), nesting and numbers
+  // beyond a double are refused with file:line:col first.
+  io_detail::check_json_text(text, path, kMaxDepth);
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
@@ -84,11 +93,19 @@ LorrProblem read_lorr_problem(const std::string& path) {
   p.map_file = resolve(field("mapFile", &nlohmann::json::is_string, "a string").get<std::string>());
   p.agent_file = resolve(field("agentFile", &nlohmann::json::is_string, "a string").get<std::string>());
   p.task_file = resolve(field("taskFile", &nlohmann::json::is_string, "a string").get<std::string>());
-  p.team_size = field("teamSize", &nlohmann::json::is_number_integer, "an integer").get<int>();
-  if (p.team_size <= 0) throw input_error(path, line_of_key(text, "teamSize"), "teamSize must be positive");
+  // Checked on the full-width value, then narrowed.
+  const nlohmann::json& team = field("teamSize", &nlohmann::json::is_number_integer, "an integer");
+  p.team_size_line = line_of_key(text, "teamSize");
+  const bool too_large = team.is_number_unsigned() ? team.get<std::uint64_t>() > std::uint64_t(kMaxTeamSize)
+                                                   : team.get<std::int64_t>() > kMaxTeamSize;
+  if (too_large || (!team.is_number_unsigned() && team.get<std::int64_t>() <= 0))
+    throw input_error(path, p.team_size_line,
+                      "teamSize " + team.dump() + " must be in [1, " + std::to_string(kMaxTeamSize) + "]");
+  p.team_size = int(team.get<std::int64_t>());
   p.num_tasks_reveal = field("numTasksReveal", &nlohmann::json::is_number, "a number").get<double>();
-  if (!(p.num_tasks_reveal > 0.0))
-    throw input_error(path, line_of_key(text, "numTasksReveal"), "numTasksReveal must be positive");
+  if (!(p.num_tasks_reveal > 0.0 && p.num_tasks_reveal <= kMaxTasksReveal))
+    throw input_error(path, line_of_key(text, "numTasksReveal"),
+                      "numTasksReveal must be in (0, " + std::to_string(int(kMaxTasksReveal)) + "]");
   return p;
 }
 
@@ -115,6 +132,17 @@ std::vector<CellId> read_lorr_agents(const std::string& path, const Grid& grid) 
   return starts;
 }
 
+std::vector<CellId> read_lorr_starts(const LorrProblem& problem, const Grid& grid) {
+  std::vector<CellId> starts = read_lorr_agents(problem.agent_file, grid);
+  if (starts.size() < std::size_t(problem.team_size))
+    throw input_error(problem.path, problem.team_size_line,
+                      "teamSize " + std::to_string(problem.team_size) + " but the agents file " +
+                          io_detail::base_name(problem.agent_file) + " lists " + std::to_string(starts.size()) +
+                          " agents");
+  starts.resize(std::size_t(problem.team_size));
+  return starts;
+}
+
 std::vector<Task> read_lorr_tasks(const std::string& path, const Grid& grid) {
   const std::string text = io_detail::read_text_file(path);
   const auto lines = io_detail::split_lines(text);
@@ -130,11 +158,13 @@ std::vector<Task> read_lorr_tasks(const std::string& path, const Grid& grid) {
     while (true) {
       const std::size_t comma = rest.find(',');
       const std::string_view word = rest.substr(0, comma);
-      if (!io_detail::is_blank(word)) t.errands.push_back(location(path, line, word, grid));
+      if (io_detail::is_blank(word))
+        throw input_error(path, line, "an empty location in '" + std::string(lines[k]) +
+                                          "' (locations are separated by single commas)");
+      t.errands.push_back(location(path, line, word, grid));
       if (comma == std::string_view::npos) break;
       rest.remove_prefix(comma + 1);
     }
-    if (t.errands.empty()) throw input_error(path, line, "a task with no errands");
     tasks.push_back(std::move(t));
   }
   if (tasks.empty()) throw input_error(path, int(lines.size()), "the task file lists no task");

@@ -1,34 +1,21 @@
 #pragma once
 // Private helpers of the file readers: whole-file reads and line splitting
 // that accepts LF and CRLF endings and a missing final newline.
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "taut/core/status.hpp"
+#include "taut/io/input_file.hpp"
 #include "taut/io/memory_limit.hpp"
 
 namespace taut::io_detail {
 
-inline std::string read_text_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw Error(Code::InputError, path + ": cannot open: is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(Code::InputError, path + ": cannot open: " + std::strerror(errno));
-  // The text and what a reader builds from it must fit: refuse before reading.
-  if (const auto size = std::filesystem::file_size(path, ec); !ec) check_memory(path, size, "the file's text");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error(Code::InputError, path + ": cannot read");
-  return std::move(text).str();
-}
+// Every input reader goes through taut::read_input_file (regular files only,
+// the memory limit, the cancel flag).
+inline std::string read_text_file(const std::string& path) { return read_input_file(path, Code::InputError); }
 
 inline bool is_blank(std::string_view line) {
   return line.find_first_not_of(" \t\r") == std::string_view::npos;

@@ -40,7 +40,8 @@ std::vector<Task> read_timed_tasks(const std::string& path, const Grid& grid) {
       if (comma == std::string_view::npos || !to_int(cell.substr(0, comma), x) ||
           !to_int(cell.substr(comma + 1), y))
         throw input_error(path, line, "'" + std::string(cell) + "' is not a cell \"column,row\"");
-      if (!grid.in_bounds(int(x), int(y)))
+      // On the full-width values: 2^32 + 1 must not become 1.
+      if (x < 0 || y < 0 || x >= grid.width() || y >= grid.height())
         throw input_error(path, line, "cell (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
                                           std::to_string(grid.width()) + "x" + std::to_string(grid.height()) + " map");
       if (grid.blocked(int(x), int(y)))

@@ -1,5 +1,6 @@
 #include "taut/plugin/params.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -67,6 +68,31 @@ std::int64_t Params::get_int(std::string_view key, std::int64_t fallback) const 
   if (!n) return fallback;
   if (auto v = n->value_exact<std::int64_t>()) return *v;
   fail(key, "must be an integer");
+}
+
+namespace {
+template <class T>
+std::string range_text(T lo, T hi) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "must be in [" << lo << ", " << hi << "]";
+  return os.str();
+}
+}  // namespace
+
+std::int64_t Params::get_int(std::string_view key, std::int64_t fallback, std::int64_t lo, std::int64_t hi,
+                             std::string_view message) const {
+  const std::int64_t v = get_int(key, fallback);
+  if (v < lo || v > hi) fail(key, message.empty() ? range_text(lo, hi) : std::string(message));
+  return v;
+}
+
+double Params::get_double(std::string_view key, double fallback, double lo, double hi,
+                          std::string_view message) const {
+  const double v = get_double(key, fallback);
+  if (!std::isfinite(v) || v < lo || v > hi)
+    fail(key, message.empty() ? range_text(lo, hi) : std::string(message));
+  return v;
 }
 
 bool Params::get_bool(std::string_view key, bool fallback) const {

@@ -1,13 +1,14 @@
 #include "taut/runtime/lifelong_config.hpp"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <limits>
 
 #include <spdlog/spdlog.h>
 #include <toml++/toml.h>
 
 #include "../plugin/params_impl.hpp"
+#include "taut/io/input_file.hpp"
+#include "taut/io/memory_limit.hpp"
 
 namespace taut {
 
@@ -15,12 +16,13 @@ namespace {
 
 const std::vector<std::string> kTables = {"runner", "tasks", "assigner"};
 
+constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
+
+// Every number is checked on its full-width value, then narrowed.
 RunnerOptions read_runner(const Params& p, std::int64_t& steps) {
   RunnerOptions o;
-  o.window = int(p.get_int("window", o.window));
-  if (o.window < 1) p.fail("window", "must be >= 1 (steps)");
-  o.replan_every = int(p.get_int("replan_every", o.replan_every));
-  if (o.replan_every < 1) p.fail("replan_every", "must be >= 1 (steps)");
+  o.window = int(p.get_int("window", o.window, 1, kIntMax, "must be >= 1 (steps)"));
+  o.replan_every = int(p.get_int("replan_every", o.replan_every, 1, kIntMax, "must be >= 1 (steps)"));
   if (o.replan_every > o.window)
     p.fail("replan_every", "must not exceed window (" + std::to_string(o.window) + ")");
   const std::string early = p.get_string("replan_early", "goal");
@@ -29,20 +31,17 @@ RunnerOptions read_runner(const Params& p, std::int64_t& steps) {
   else if (early == "goal") o.replan_early = ReplanEarly::Goal;
   else p.fail("replan_early", "must be \"off\", \"assign\" or \"goal\"");
   o.park_idle = p.get_bool("park_idle", o.park_idle);
-  o.stall_steps = int(p.get_int("stall_steps", o.stall_steps));
-  if (o.stall_steps < 1) p.fail("stall_steps", "must be >= 1");
-  o.escape_steps = int(p.get_int("escape_steps", o.escape_steps));
-  if (o.escape_steps < 0) p.fail("escape_steps", "must be >= 0 (0: off)");
-  o.escape_for = int(p.get_int("escape_for", o.escape_for));
-  if (o.escape_for < 1) p.fail("escape_for", "must be >= 1");
+  o.stall_steps = int(p.get_int("stall_steps", o.stall_steps, 1, kIntMax, "must be >= 1"));
+  o.escape_steps = int(p.get_int("escape_steps", o.escape_steps, 0, kIntMax, "must be >= 0 (0: off)"));
+  o.escape_for = int(p.get_int("escape_for", o.escape_for, 1, kIntMax, "must be >= 1"));
   o.escape_detour = p.get_bool("escape_detour", o.escape_detour);
-  o.connectivity = int(p.get_int("connectivity", o.connectivity));
+  o.connectivity = int(p.get_int("connectivity", o.connectivity, 4, 8, "must be 4 or 8"));
   if (o.connectivity != 4 && o.connectivity != 8) p.fail("connectivity", "must be 4 or 8");
-  o.table_cache_mb = p.get_double("table_cache_mb", o.table_cache_mb);
-  if (!(o.table_cache_mb > 0.0)) p.fail("table_cache_mb", "must be > 0");
+  const std::string cache_range = "must be a number of MB in (0, " + std::to_string(std::int64_t(kMaxBudgetMb)) + "]";
+  o.table_cache_mb = p.get_double("table_cache_mb", o.table_cache_mb, 0.0, kMaxBudgetMb, cache_range);
+  if (o.table_cache_mb == 0.0) p.fail("table_cache_mb", cache_range);
   (void)p.get_string("problem", "");  // read by lifelong_default_problem()
-  steps = p.get_int("steps", steps);
-  if (steps < 1) p.fail("steps", "must be >= 1");
+  steps = p.get_int("steps", steps, 1, std::numeric_limits<std::int64_t>::max(), "must be >= 1");
   for (const std::string& key : p.unread_keys()) p.fail(key, "unknown key in [runner]");
   return o;
 }
@@ -68,12 +67,16 @@ std::shared_ptr<Interface> make_plugin(const Params& p, const std::string& id, R
 }  // namespace
 
 std::string lifelong_default_problem(const std::string& path) {
+  const std::string text = read_input_file(path, Code::ConfigError);
   toml::table doc;
   try {
-    doc = toml::parse_file(path);
+    doc = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw Error(Code::ConfigError, toml_position(e.source(), path) + ": " + std::string(e.description()));
   }
+  const toml::node* node = doc["runner"]["problem"].node();
+  if (node && !node->is_string())
+    throw Error(Code::ConfigError, toml_position(node->source(), path) + ": runner.problem: must be a string");
   const auto problem = doc["runner"]["problem"].value<std::string>();
   if (!problem || problem->empty()) return {};
   const std::filesystem::path p(*problem);
@@ -82,11 +85,7 @@ std::string lifelong_default_problem(const std::string& path) {
 
 LifelongConfig load_lifelong_config(const std::string& path, Registry& registry,
                                     const std::vector<ConfigOverride>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(Code::ConfigError, path + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = read_input_file(path, Code::ConfigError);
   // The stages first: this also scans the plugin folders.
   LifelongConfig c{path, {}, 1000, Pipeline::from_string(text, path, registry, kTables), {}, {}};
   auto doc = std::make_shared<toml::table>(toml::parse(text, path));  // parsed fine above

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "task_sources.hpp"
+#include "unservable_tasks.hpp"
 #include "taut/io/lorr.hpp"
 #include "taut/plugin/task_source.hpp"
 
@@ -18,13 +19,14 @@ class LorrTaskSource : public TaskSource {
   Status configure(const Params& p) override {
     file_ = p.get_string("file", "");
     if (file_.empty()) p.fail("file", "the LoRR task file is required");
-    reveal_ = p.get_double("reveal", 1.5);
-    if (!(reveal_ > 0.0)) p.fail("reveal", "must be positive (numTasksReveal)");
+    reveal_ = p.get_double("reveal", 1.5, 0.0, 1000.0, "must be in (0, 1000] (numTasksReveal)");
+    if (reveal_ == 0.0) p.fail("reveal", "must be in (0, 1000] (numTasksReveal)");
     repeat_ = p.get_bool("repeat", true);
     return Status::success();
   }
   Status start(const TaskSourceContext& c) override {
     tasks_ = read_lorr_tasks(file_, *c.grid);
+    warn_unservable_tasks(*c.grid, c.starts, tasks_, file_);
     pool_ = std::size_t(std::floor(reveal_ * double(c.agents)));
     if (pool_ == 0) pool_ = 1;
     next_ = 0;

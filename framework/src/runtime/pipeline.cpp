@@ -5,10 +5,10 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "pipeline_impl.hpp"
+#include "taut/io/input_file.hpp"
 
 namespace taut {
 
@@ -101,11 +101,7 @@ Pipeline Pipeline::from_file(const std::string& path, Registry& registry) {
   if (std::filesystem::is_directory(path, ec))
     throw Error(Code::ConfigError, path + ": is a directory, not a pipeline file");
   if (!std::filesystem::exists(path, ec)) throw Error(Code::ConfigError, path + ": no such file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(Code::ConfigError, path + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return from_string(ss.str(), path, registry);
+  return from_string(read_input_file(path, Code::ConfigError), path, registry);
 }
 
 const PipelineSettings& Pipeline::settings() const { return impl_->settings; }

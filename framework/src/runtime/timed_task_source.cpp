@@ -1,6 +1,7 @@
 // "timed_file": tasks with release steps from a plain text file
 // (taut/io/timed_tasks.hpp).
 #include "task_sources.hpp"
+#include "unservable_tasks.hpp"
 #include "taut/io/timed_tasks.hpp"
 #include "taut/plugin/task_source.hpp"
 
@@ -17,6 +18,7 @@ class TimedTaskSource : public TaskSource {
   }
   Status start(const TaskSourceContext& c) override {
     tasks_ = read_timed_tasks(file_, *c.grid);
+    warn_unservable_tasks(*c.grid, c.starts, tasks_, file_);
     next_ = 0;
     return Status::success();
   }

@@ -1,5 +1,12 @@
 // Reading .bt and .ot files, and refusing everything that is not an OcTree.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
 
 #include <octomap/ColorOcTree.h>
 #include <octomap/OcTreeStamped.h>
@@ -62,6 +69,26 @@ TEST(OctomapSliceFile, FormatComesFromTheContentNotTheExtension) {
 }
 
 TEST(OctomapSliceFile, MissingFile) { expect_refused("maps/no-such-map.bt", "no such file"); }
+
+TEST(OctomapSliceFile, DevicesAndFifosAreRefusedWithoutReading) {
+  expect_refused("/dev/null", "not a regular file (a character device)");
+  TempDir dir;
+  const std::string fifo = dir.file("room.bt");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // A loader that opened the FIFO would wait for a writer: this one comes
+  // and goes (end of file), so such a loader fails the check, not hangs.
+  std::atomic<bool> done{false};
+  std::thread writer([&] {
+    while (!done) {
+      const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+      if (fd >= 0) ::close(fd);
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  });
+  expect_refused(fifo, "not a regular file (a FIFO)");
+  done = true;
+  writer.join();
+}
 
 TEST(OctomapSliceFile, TextFileIsNotAnOctomap) {
   TempDir dir;

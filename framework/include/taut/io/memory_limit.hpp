@@ -15,6 +15,9 @@
 namespace taut {
 
 inline constexpr std::uint64_t kDefaultMemoryLimitBytes = std::uint64_t{16} << 30;
+// The largest memory budget a config may give in MB (16 TiB): its byte count
+// converts to a 64-bit integer exactly.
+inline constexpr double kMaxBudgetMb = double(std::uint64_t{1} << 24);
 inline constexpr const char* kMemoryLimitVariable = "TAUT_MEMORY_LIMIT_MB";
 
 // The limit in bytes; throws Error(ConfigError) if TAUT_MEMORY_LIMIT_MB is set

@@ -29,6 +29,14 @@ class TAUT_API Params {
 
   double get_double(std::string_view key, double fallback) const;  // ints accepted
   std::int64_t get_int(std::string_view key, std::int64_t fallback) const;
+  // The same, range-checked on the full-width value before the caller
+  // narrows it (an int field must not take 2^32 + 1 as 1): a value outside
+  // [lo, hi] fails with `message`, or "must be in [lo, hi]" if it is empty.
+  // The double form also refuses NaN and infinities.
+  std::int64_t get_int(std::string_view key, std::int64_t fallback, std::int64_t lo, std::int64_t hi,
+                       std::string_view message = {}) const;
+  double get_double(std::string_view key, double fallback, double lo, double hi,
+                    std::string_view message = {}) const;
   bool get_bool(std::string_view key, bool fallback) const;
   std::string get_string(std::string_view key, std::string fallback) const;
   std::vector<std::string> get_strings(std::string_view key) const;

@@ -19,6 +19,7 @@ struct TaskSourceContext {
   std::string map_path;     // the map file the grid came from, if any
   std::size_t agents = 0;   // team size
   std::uint64_t seed = 0;   // the run's seed
+  std::vector<CellId> starts;  // the agents' start cells (empty when not known)
 };
 
 class TAUT_API TaskSource : public Plugin {
