@@ -349,6 +349,15 @@ TEST(Pibt8Params, BadValuesAreConfigErrorsNamingTheKey) {
   expect_config_error("guidance_one_way = 1.0\nlane_columns = 0", "lane_columns");
 }
 
+TEST(Pibt8Params, MemoryBudgetsAreFiniteAndThreadsAreNotNarrowed) {
+  for (const std::string v : {"inf", "-inf", "nan", "1e300"}) {
+    expect_config_error("table_cache_mb = " + v, "table_cache_mb: must be a number of MB in [0, ");
+    expect_config_error("search_mb = " + v, "search_mb: must be a number of MB in [0, ");
+  }
+  // 2^32 + 1 would be one thread as a 32-bit int.
+  expect_config_error("table_threads = 4294967297", "table_threads: must be in [0, 4096]");
+}
+
 TEST(Pibt8Params, OneWayCorridorsAreRead) {
   Pibt8Generator gen;
   ASSERT_TRUE(gen.configure(taut::Params::from_toml(
