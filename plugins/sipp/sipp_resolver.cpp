@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <spdlog/spdlog.h>
 
@@ -10,6 +11,8 @@
 namespace taut::sipp {
 
 Status SippResolver::configure(const Params& p) {
+  // Integers are range-checked on their 64-bit values, then narrowed.
+  constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
   RepairOptions o;
   o.time_budget = p.get_double("time_budget", o.time_budget);
   if (!(o.time_budget >= 0.0)) p.fail("time_budget", "must be >= 0 seconds");
@@ -17,9 +20,8 @@ Status SippResolver::configure(const Params& p) {
   if (!(o.total_time_budget >= 0.0)) p.fail("total_time_budget", "must be >= 0 seconds");
   o.total_expansions = p.get_int("total_expansions", o.total_expansions);
   if (o.total_expansions < 0) p.fail("total_expansions", "must be >= 0 (0: no limit)");
-  o.sipp.max_expansions = static_cast<int>(p.get_int("max_expansions", o.sipp.max_expansions));
-  if (o.sipp.max_expansions < 1) p.fail("max_expansions", "must be >= 1");
-  o.sipp.connectivity = static_cast<int>(p.get_int("connectivity", o.sipp.connectivity));
+  o.sipp.max_expansions = static_cast<int>(p.get_int("max_expansions", o.sipp.max_expansions, 1, kIntMax, "must be >= 1"));
+  o.sipp.connectivity = static_cast<int>(p.get_int("connectivity", o.sipp.connectivity, 4, 8, "must be 4 or 8"));
   if (o.sipp.connectivity != 4 && o.sipp.connectivity != 8) p.fail("connectivity", "must be 4 or 8");
   const bool one_way = p.get_bool("one_way_corridors", false);
   const std::int64_t rows = p.get_int("lane_rows", 1), columns = p.get_int("lane_columns", 1);
@@ -36,15 +38,12 @@ Status SippResolver::configure(const Params& p) {
   if (!(o.sipp.max_wait > 0.0)) p.fail("max_wait", "must be > 0");
   o.rejoin_window = p.get_double("rejoin_window", o.rejoin_window);
   if (!(o.rejoin_window > 0.0)) p.fail("rejoin_window", "must be > 0");
-  o.max_rejoins = static_cast<int>(p.get_int("max_rejoins", o.max_rejoins));
-  if (o.max_rejoins < 1) p.fail("max_rejoins", "must be >= 1");
-  o.start_anchors = static_cast<int>(p.get_int("start_anchors", o.start_anchors));
-  if (o.start_anchors < 1) p.fail("start_anchors", "must be >= 1");
-  o.max_pair_attempts = static_cast<int>(p.get_int("max_pair_attempts", o.max_pair_attempts));
-  if (o.max_pair_attempts < 0) p.fail("max_pair_attempts", "must be >= 0");
+  o.max_rejoins = static_cast<int>(p.get_int("max_rejoins", o.max_rejoins, 1, kIntMax, "must be >= 1"));
+  o.start_anchors = static_cast<int>(p.get_int("start_anchors", o.start_anchors, 1, kIntMax, "must be >= 1"));
+  o.max_pair_attempts =
+      static_cast<int>(p.get_int("max_pair_attempts", o.max_pair_attempts, 0, kIntMax, "must be >= 0"));
   o.try_both = p.get_bool("try_both", o.try_both);
-  o.corridor = static_cast<int>(p.get_int("corridor", o.corridor));
-  if (o.corridor < 0) p.fail("corridor", "must be >= 0 cells (0: no limit)");
+  o.corridor = static_cast<int>(p.get_int("corridor", o.corridor, 0, kIntMax, "must be >= 0 cells (0: no limit)"));
   options_ = o;
   return Status::success();
 }

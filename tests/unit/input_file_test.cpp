@@ -112,6 +112,15 @@ TEST(InputFile, EveryReaderRefusesAFifoWithoutWaitingForAWriter) {
   writer.join();
 }
 
+TEST(InputFile, TheCheckAloneRefusesWithoutOpening) {
+  TempDir dir("taut_input_check");
+  const std::string fifo = dir.file("plan.fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THROW(check_input_file("/dev/null"), Error);
+  EXPECT_THROW(check_input_file(fifo, Code::ConfigError), Error);
+  EXPECT_NO_THROW(check_input_file(dir.write("p.json", "{}")));
+}
+
 TEST(InputFile, ASymlinkToARegularFileIsRead) {
   TempDir dir("taut_input_regular");
   const std::string map = dir.write("m.map", "type octile\nheight 2\nwidth 3\nmap\n...\n.@.\n");

@@ -53,14 +53,19 @@ class Fd {
 
 void set_input_cancel_flag(const std::atomic<bool>* flag) { g_cancel.store(flag, std::memory_order_relaxed); }
 
-std::string read_input_file(const std::string& path, Code code) {
-  const auto fail = [&](const std::string& what) { throw Error(code, path + ": " + what); };
-  if (cancelled()) throw Error(Code::Cancelled, path + ": cancelled before reading");
+void check_input_file(const std::string& path, Code code) {
   // stat() before open(): opening a FIFO waits for a writer, and opening a
   // device may act on it.
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) fail(std::string("cannot open: ") + std::strerror(errno));
+  if (::stat(path.c_str(), &st) != 0) throw Error(code, path + ": cannot open: " + std::strerror(errno));
   require_regular(path, st, code);
+}
+
+std::string read_input_file(const std::string& path, Code code) {
+  const auto fail = [&](const std::string& what) { throw Error(code, path + ": " + what); };
+  if (cancelled()) throw Error(Code::Cancelled, path + ": cancelled before reading");
+  check_input_file(path, code);
+  struct stat st {};
   const Fd fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC));
   if (fd.get() < 0) fail(std::string("cannot open: ") + std::strerror(errno));
   if (::fstat(fd.get(), &st) != 0) fail(std::string("cannot read: ") + std::strerror(errno));

@@ -3,44 +3,14 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "taut/io/instance.hpp"
+
 namespace taut {
-
-namespace {
-
-// The 4-connected region of every free cell (-1: blocked).
-std::vector<int> regions(const Grid& grid) {
-  std::vector<int> region(grid.size(), -1);
-  std::vector<CellId> stack;
-  int next = 0;
-  for (CellId seed = 0; seed < CellId(grid.size()); ++seed) {
-    if (!grid.free(seed) || region[std::size_t(seed)] >= 0) continue;
-    region[std::size_t(seed)] = next;
-    stack.push_back(seed);
-    while (!stack.empty()) {
-      const CellId c = stack.back();
-      stack.pop_back();
-      const int x = grid.x_of(c), y = grid.y_of(c);
-      constexpr int dx[] = {1, -1, 0, 0}, dy[] = {0, 0, 1, -1};
-      for (int k = 0; k < 4; ++k) {
-        const int nx = x + dx[k], ny = y + dy[k];
-        if (!grid.in_bounds(nx, ny) || !grid.free(nx, ny)) continue;
-        const CellId n = grid.id(nx, ny);
-        if (region[std::size_t(n)] >= 0) continue;
-        region[std::size_t(n)] = next;
-        stack.push_back(n);
-      }
-    }
-    ++next;
-  }
-  return region;
-}
-
-}  // namespace
 
 std::size_t count_unservable_tasks(const Grid& grid, const std::vector<CellId>& starts,
                                    const std::vector<Task>& tasks) {
   if (starts.empty()) return 0;
-  const std::vector<int> region = regions(grid);
+  const std::vector<int> region = connected_components(grid, 8);
   std::vector<char> staffed(grid.size(), 0);  // indexed by region number
   for (const CellId s : starts)
     if (grid.free(s)) staffed[std::size_t(region[std::size_t(s)])] = 1;
@@ -63,8 +33,8 @@ void warn_unservable_tasks(const Grid& grid, const std::vector<CellId>& starts, 
       "tasks", std::make_shared<spdlog::sinks::stderr_color_sink_mt>());
   log->set_pattern("[%n] %l: %v");
   log->warn("{}: {} of {} tasks have an errand that no agent can reach (a part of the map cut off from "
-               "every start); they will never be finished",
-               file, n, tasks.size());
+            "every start); they will never be finished",
+            file, n, tasks.size());
 }
 
 }  // namespace taut

@@ -13,8 +13,9 @@
 namespace taut {
 
 // How many of `tasks` have no start whose region holds all their errands.
-// Regions are 4-connected (8-connected moves without corner cutting reach
-// the same cells). Empty `starts`: unknown, 0.
+// Regions are connected_components() of the free cells (8-connected moves
+// without corner cutting reach what 4-connected ones do). Empty `starts`:
+// unknown, 0.
 std::size_t count_unservable_tasks(const Grid& grid, const std::vector<CellId>& starts,
                                    const std::vector<Task>& tasks);
 

@@ -170,6 +170,10 @@ TEST(SippResolver, RejectsBadParameters) {
   EXPECT_THROW(r.configure(Params::from_toml("connectivity = 6")), Error);
   EXPECT_THROW(r.configure(Params::from_toml("diagonal_duration = 2.0")), Error);
   EXPECT_THROW(r.configure(Params::from_toml("max_expansions = 0")), Error);
+  // 2^32 + 8 would be 8 as a 32-bit int: checked before it is narrowed.
+  for (const std::string key : {"max_expansions", "connectivity", "max_rejoins", "start_anchors",
+                                "max_pair_attempts", "corridor"})
+    EXPECT_THROW(r.configure(Params::from_toml(key + " = 4294967304")), Error) << key;
   const Params p = Params::from_toml("time_budget = 0.25\nmax_rejoins = 4");
   EXPECT_TRUE(r.configure(p).ok());
   EXPECT_DOUBLE_EQ(r.options().time_budget, 0.25);

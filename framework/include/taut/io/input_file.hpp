@@ -22,6 +22,10 @@ namespace taut {
 // Readers of configs pass Code::ConfigError, the others Code::InputError.
 TAUT_API std::string read_input_file(const std::string& path, Code code = Code::InputError);
 
+// The same refusals without reading, for a reader that streams the file
+// itself (call it before opening): missing path, folder, not a regular file.
+TAUT_API void check_input_file(const std::string& path, Code code = Code::InputError);
+
 // The flag that cancels reads in progress (nullptr: none). The CLI sets its
 // Ctrl-C flag here; a program embedding taut may set its own.
 TAUT_API void set_input_cancel_flag(const std::atomic<bool>* flag);
