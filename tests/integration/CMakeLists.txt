@@ -21,6 +21,10 @@ endif()
 taut_add_test(integration_cli_limits_test SOURCES cli_limits_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
 add_dependencies(integration_cli_limits_test taut_cli)
 
+# Devices and FIFOs as inputs: refused at once (timeout and memory cap in the test).
+taut_add_test(integration_input_file_cli_test SOURCES input_file_cli_test.cpp)
+add_dependencies(integration_input_file_cli_test taut_cli)
+
 # Memory limits of the map and OctoMap readers, in process and through the CLI.
 if(TARGET taut_octomap_slice_core)
   taut_add_test(integration_resource_limits_test SOURCES resource_limits_test.cpp
@@ -66,7 +70,3 @@ endif()
 taut_add_test(integration_bench_test SOURCES bench_cli_test.cpp
               LIBRARIES nlohmann_json::nlohmann_json taut_test_support)
 add_dependencies(integration_bench_test taut_cli)
-
-# Devices and FIFOs as inputs: refused at once (timeout and memory cap in the test).
-taut_add_test(integration_input_file_cli_test SOURCES input_file_cli_test.cpp)
-add_dependencies(integration_input_file_cli_test taut_cli)

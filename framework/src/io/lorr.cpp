@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "taut/core/status.hpp"
-#include "json_scan.hpp"
 #include "text_file.hpp"
+#include "json_scan.hpp"
 
 namespace taut {
 
@@ -102,10 +102,13 @@ LorrProblem read_lorr_problem(const std::string& path) {
     throw input_error(path, p.team_size_line,
                       "teamSize " + team.dump() + " must be in [1, " + std::to_string(kMaxTeamSize) + "]");
   p.team_size = int(team.get<std::int64_t>());
-  p.num_tasks_reveal = field("numTasksReveal", &nlohmann::json::is_number, "a number").get<double>();
-  if (!(p.num_tasks_reveal > 0.0 && p.num_tasks_reveal <= kMaxTasksReveal))
+  // numTasksReveal x teamSize tasks are revealed at once: bounded.
+  if (field("numTasksReveal", &nlohmann::json::is_number, "a number").get<double>() > kMaxTasksReveal)
     throw input_error(path, line_of_key(text, "numTasksReveal"),
-                      "numTasksReveal must be in (0, " + std::to_string(int(kMaxTasksReveal)) + "]");
+                      "numTasksReveal must be at most " + std::to_string(int(kMaxTasksReveal)));
+  p.num_tasks_reveal = field("numTasksReveal", &nlohmann::json::is_number, "a number").get<double>();
+  if (!(p.num_tasks_reveal > 0.0))
+    throw input_error(path, line_of_key(text, "numTasksReveal"), "numTasksReveal must be positive");
   return p;
 }
 
