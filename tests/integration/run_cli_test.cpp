@@ -223,6 +223,15 @@ TEST_F(RunCli, LorrTeamSizeIsCheckedBeforeItIsNarrowed) {
   expect_clean_failure(taut("run --problem " + q + outputs()), 30, "p.json:5: teamSize -4294967294 must be in [1, ");
 }
 
+TEST_F(RunCli, LorrTasksRevealedAtOnceAreBounded) {
+  const std::string p = write("p.json", "{\"mapFile\": \"" + fs::absolute(kMap).string() +
+                                            "\", \"agentFile\": \"a.agents\", \"taskFile\": \"t.tasks\",\n"
+                                            "\"teamSize\": 2,\n\"numTasksReveal\": 1e7\n}\n");
+  write("a.agents", "2\n0\n1\n");
+  write("t.tasks", "1\n5\n");
+  expect_clean_failure(taut("run --problem " + p + outputs()), 30, "p.json:3: numTasksReveal must be at most 1000");
+}
+
 TEST_F(RunCli, TimedTaskCellIsCheckedBeforeItIsNarrowed) {
   // 2^32 + 1 would be column 1 as a 32-bit int.
   const std::string timed = write("timed.txt", "0 4294967297,1\n");

@@ -27,8 +27,8 @@ TAUT_API std::vector<CellId> read_lorr_agents(const std::string& path, const Gri
 // The first teamSize starts of the problem's agents file; an agents file
 // listing fewer is an error naming teamSize in the problem file.
 TAUT_API std::vector<CellId> read_lorr_starts(const LorrProblem& problem, const Grid& grid);
-// Every task of the file, in file order (an empty location, as in "5,,6"
-// or "5,6,", is an error) (release_step 0, ids in order).
+// Every task of the file, in file order (release_step 0, ids in order); an
+// empty location, as in "5,,6" or "5,6,", is an error.
 TAUT_API std::vector<Task> read_lorr_tasks(const std::string& path, const Grid& grid);
 
 }  // namespace taut
