@@ -1,5 +1,6 @@
 // The mapf-visualizer plan text (see mapf_vis_file.hpp).
 #include "render/mapf_vis_file.hpp"
+#include "taut/io/input_file.hpp"
 
 #include <charconv>
 #include <fstream>
@@ -56,6 +57,7 @@ bool parse_cell(const std::string& line, std::size_t& at, Cell& c) {
 }  // namespace
 
 std::vector<std::vector<Cell>> read_mapf_vis_file(const std::string& path) {
+  check_input_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(Code::InputError, path + ": cannot open");
   std::vector<std::vector<Cell>> paths;

@@ -13,6 +13,7 @@
 #include "taut/core/status.hpp"
 #include "taut/core/validator.hpp"
 #include "taut/io/compact_plan.hpp"
+#include "taut/io/input_file.hpp"
 
 namespace taut::render {
 
@@ -20,12 +21,7 @@ namespace {
 
 using Json = nlohmann::json;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const std::string& path) { return read_input_file(path); }
 
 double number_or(const Json& o, std::initializer_list<const char*> keys, double fallback) {
   for (const char* k : keys)

@@ -68,4 +68,14 @@ TEST_F(InputFileCli, RunRefusesADeviceOrAFifoAsAnyOfItsInputs) {
                  "/dev/zero");
 }
 
+TEST_F(InputFileCli, ValidateAndRenderRefuseADeviceOrAFifoAsThePlanOrTheEvents) {
+  for (const std::string& args : {"validate " + fifo_ + " --map " + map_, "validate /dev/zero --map " + map_,
+                                   "render " + fifo_ + " --map " + map_ + " --out " + tmp("p.svg")}) {
+    const CliRun r = taut(args);
+    EXPECT_EQ(r.code, 30) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(": not a regular file"), std::string::npos) << args << "\n" << r.output;
+  }
+  EXPECT_FALSE(fs::exists(tmp("p.svg")));
+}
+
 }  // namespace

@@ -1,5 +1,6 @@
 // The compact plan file: writer and reader (see compact_plan.hpp).
 #include "taut/io/compact_plan.hpp"
+#include "taut/io/input_file.hpp"
 
 #include <unistd.h>
 
@@ -108,6 +109,7 @@ void CompactPlanWriter::finish(const std::string& stats_json) {
 // ---- reading ------------------------------------------------------------------
 
 bool is_compact_plan(const std::string& path) {
+  check_input_file(path);  // never open a FIFO or a device
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) return false;
   char buf[20] = {};
@@ -117,6 +119,7 @@ bool is_compact_plan(const std::string& path) {
 }
 
 CompactPlanReader::CompactPlanReader(const std::string& path) : path_(path) {
+  check_input_file(path);
   file_ = std::fopen(path.c_str(), "rb");
   if (!file_) throw Error(Code::InputError, path + ": cannot open: " + std::strerror(errno));
   std::string line;

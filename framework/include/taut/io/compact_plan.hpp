@@ -90,7 +90,8 @@ class TAUT_API CompactPlanReader {
   long window_ = 0;
 };
 
-// True iff the file starts like a compact plan.
+// True iff the file starts like a compact plan. Throws Error(InputError) for
+// a path that is not a regular file (taut/io/input_file.hpp).
 TAUT_API bool is_compact_plan(const std::string& path);
 
 struct CompactValidation {
