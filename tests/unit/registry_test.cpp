@@ -1,8 +1,15 @@
 // The plugin registry against real shared objects: good, wrong ABI, wrong
-// build, no descriptor, missing symbol, throwing constructor.
+// build, no descriptor, missing symbol, throwing constructor; and against
+// files made broken here: truncated, of another machine, a descriptor that
+// points nowhere, a module whose initialiser exits, an outside module taking
+// a bundled type.
 #include "taut/runtime/registry.hpp"
 
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+
+#include <fstream>
+#include <sstream>
 
 #include "common/io_helpers.hpp"
 #include "taut/plugin/configuration_generator.hpp"
@@ -11,6 +18,22 @@ namespace {
 
 std::string mock(const std::string& name) {
   return std::string(TAUT_MOCK_PLUGIN_DIR) + "/taut_" + name + ".so";
+}
+
+std::string hostile(const std::string& name) {
+  return std::string(TAUT_MOCK_PLUGIN_DIR) + "/hostile/taut_hostile_" + name + ".so";
+}
+
+// A copy of `from` in `dir`, named `name`.
+std::string copy_into(const taut::test_support::TempDir& dir, const std::string& from, const std::string& name) {
+  std::filesystem::copy_file(from, dir.file(name), std::filesystem::copy_options::overwrite_existing);
+  return dir.file(name);
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
 }
 
 std::string reason_for(const taut::Registry& r, const std::string& file_part) {
@@ -121,7 +144,7 @@ TEST(Registry, ScanFindsModulesOnTheSearchPathAndBuiltIns) {
   EXPECT_TRUE(r.has("mock_line"));
   EXPECT_TRUE(r.has("mock_throwing"));
   EXPECT_FALSE(r.has("mock_bad_abi"));
-  EXPECT_GE(r.broken().size(), 4u);
+  EXPECT_GE(r.broken().size(), 3u);  // ABI, fingerprint, no descriptor: seen in the files
   // Scanning again loads nothing twice.
   const auto broken = r.broken().size();
   r.scan();
@@ -153,6 +176,124 @@ TEST(Registry, ADuplicatePluginTypeIsRefusedAndTheFirstKept) {
   EXPECT_EQ(reason_for(r, "taut_mock_good_again.so"),
             "type 'mock_line' is already provided by " + mock("mock_good"));
   EXPECT_NE(r.create<taut::ConfigurationGenerator>("mock_line"), nullptr);
+}
+
+}  // namespace
+
+namespace {
+
+// Every size at which a cut module used to fault inside dlopen (SIGBUS) or be
+// misread: each is refused with the reason, and the registry goes on.
+TEST(Registry, ATruncatedModuleIsRefusedBeforeItIsOpened) {
+  const taut::test_support::TempDir dir("taut_registry");
+  const auto full = std::filesystem::file_size(mock("mock_good"));
+  for (const std::uintmax_t size : {std::uintmax_t{0}, std::uintmax_t{3}, std::uintmax_t{40}, std::uintmax_t{64},
+                                    std::uintmax_t{500}, full / 4, full / 2, full * 3 / 4, full - 1}) {
+    const std::string cut = copy_into(dir, mock("mock_good"), "taut_cut_" + std::to_string(size) + ".so");
+    std::filesystem::resize_file(cut, size);
+    taut::Registry r;
+    EXPECT_FALSE(r.load(cut)) << size;
+    const std::string why = reason_for(r, "taut_cut_" + std::to_string(size) + ".so");
+    EXPECT_TRUE(why.find("truncated") != std::string::npos || why.find("not an ELF file") != std::string::npos)
+        << size << ": " << why;
+  }
+  // In a folder with a good module: that one still works.
+  copy_into(dir, mock("mock_good"), "taut_mock_good.so");
+  taut::Registry r;
+  r.add_search_path(dir.path());
+  r.scan();
+  EXPECT_NE(r.create<taut::ConfigurationGenerator>("mock_line"), nullptr);
+  EXPECT_NE(reason_for(r, "taut_cut_500.so").find("truncated"), std::string::npos) << reason_for(r, "cut_500");
+}
+
+TEST(Registry, AModuleOfAnotherMachineSaysWrongArchitecture) {
+  const taut::test_support::TempDir dir("taut_registry");
+  const std::string arm = copy_into(dir, mock("mock_good"), "taut_arm.so");
+  {
+    std::fstream f(arm, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(18);  // e_machine, little-endian
+    const char aarch64[2] = {static_cast<char>(183), 0};
+    f.write(aarch64, 2);
+  }
+  taut::Registry r;
+  EXPECT_FALSE(r.load(arm));
+  const std::string why = reason_for(r, "taut_arm.so");
+  EXPECT_NE(why.find("wrong architecture: built for aarch64 (e_machine 183)"), std::string::npos) << why;
+}
+
+TEST(Registry, ADescriptorPointingOutsideTheModuleIsRefusedUnread) {
+  taut::Registry r;
+  EXPECT_FALSE(r.load(hostile("bad_pointer")));
+  EXPECT_NE(reason_for(r, "bad_pointer").find("type_name points outside the module"), std::string::npos)
+      << reason_for(r, "bad_pointer");
+}
+
+TEST(Registry, AnotherSpdlogInTheFingerprintIsRefused) {
+  taut::Registry r;
+  EXPECT_FALSE(r.load(hostile("old_spdlog")));
+  EXPECT_NE(reason_for(r, "old_spdlog").find("built with spdlog=0.9.0"), std::string::npos)
+      << reason_for(r, "old_spdlog");
+}
+
+// scan() runs no module code: the module whose initialiser calls _exit(3)
+// would end this test program if it were opened.
+TEST(Registry, ScanIndexesWithoutRunningModuleCode) {
+  const taut::test_support::TempDir dir("taut_registry");
+  copy_into(dir, hostile("exit_on_load"), "taut_hostile_exit_on_load.so");
+  copy_into(dir, mock("mock_good"), "taut_mock_good.so");
+  copy_into(dir, mock("mock_missing_symbol"), "taut_mock_missing_symbol.so");
+  taut::Registry r;
+  r.add_search_path(dir.path());
+  r.scan();
+  const taut::PluginInfo* exits = r.find("hostile_exit");
+  ASSERT_NE(exits, nullptr);
+  EXPECT_EQ(exits->kind, taut::PluginKind::Generator);
+  EXPECT_EQ(exits->summary, "ends the process when loaded");
+  EXPECT_NE(r.create<taut::ConfigurationGenerator>("mock_line"), nullptr);
+  // A missing symbol shows when the module is opened, as a plugin error.
+  ASSERT_TRUE(r.has("mock_missing_symbol"));
+  try {
+    r.create("mock_missing_symbol", taut::PluginKind::Generator);
+    FAIL() << "expected a plugin error";
+  } catch (const taut::Error& e) {
+    EXPECT_EQ(e.code(), taut::Code::PluginError);
+    EXPECT_NE(std::string(e.what()).find("was refused: cannot be loaded"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("function_defined_nowhere"), std::string::npos) << e.what();
+  }
+  EXPECT_NE(reason_for(r, "taut_mock_missing_symbol.so").find("function_defined_nowhere"), std::string::npos);
+}
+
+// An outside module opened is logged at info; one that takes a bundled type,
+// once at warn however many instances are made.
+TEST(Registry, OutsideModulesAreLoggedAndABundledTypeTakenIsWarnedOnce) {
+  const taut::test_support::TempDir dir("taut_registry");
+  const std::string outside = copy_into(dir, hostile("sipp"), "taut_my_sipp.so");
+  std::ostringstream log;
+  auto logger = std::make_shared<spdlog::logger>("plugins", std::make_shared<spdlog::sinks::ostream_sink_st>(log));
+  logger->set_pattern("%l: %v");
+  logger->set_level(spdlog::level::info);
+  taut::Registry r;
+  r.set_logger(logger);
+  r.add_search_path(dir.path());
+  r.scan();
+  ASSERT_NE(r.find("sipp"), nullptr);
+  EXPECT_EQ(r.find("sipp")->file, std::filesystem::weakly_canonical(outside).string());
+  EXPECT_EQ(log.str(), "");  // indexing opens nothing
+  for (int i = 0; i < 3; ++i) EXPECT_NE(r.create("sipp", taut::PluginKind::Resolver), nullptr);
+  EXPECT_EQ(count(log.str(), "info: loaded plugin module " + r.find("sipp")->file), 1u) << log.str();
+  EXPECT_EQ(count(log.str(), "warning: plugin module " + r.find("sipp")->file + " overrides the bundled type 'sipp' of " +
+                                 std::string(TAUT_PLUGIN_DIR) + "/taut_sipp.so"),
+            1u)
+      << log.str();
+  // A bundled module opened says nothing.
+  std::ostringstream quiet;
+  logger = std::make_shared<spdlog::logger>("plugins", std::make_shared<spdlog::sinks::ostream_sink_st>(quiet));
+  logger->set_level(spdlog::level::info);
+  taut::Registry bundled;
+  bundled.set_logger(logger);
+  bundled.scan();
+  EXPECT_NE(bundled.create("sipp", taut::PluginKind::Resolver), nullptr);
+  EXPECT_EQ(quiet.str(), "");
 }
 
 }  // namespace

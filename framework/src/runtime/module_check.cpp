@@ -1,8 +1,17 @@
 #include "taut/runtime/module_check.hpp"
 
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <iostream>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 #include "module_loader.hpp"
 
@@ -35,12 +44,102 @@ constexpr Field kBreaking[] = {
     {"stdlib", "C++ standard library (std::string and containers differ between them)"},
     {"cxx11abi", "libstdc++ dual ABI (_GLIBCXX_USE_CXX11_ABI changes std::string and std::list)"},
     {"debug", "libstdc++ debug containers (_GLIBCXX_DEBUG changes container layouts)"},
+    {"spdlog", "spdlog version (plugins log through the host's spdlog::logger)"},
+    {"eigen", "Eigen version (Eigen types such as taut::Vec2 cross the plugin interface)"},
 };
 // Fields reported but allowed to differ.
 constexpr Field kHarmless[] = {
     {"compiler", "GCC and Clang share the Itanium C++ ABI"},
     {"std", "libstdc++ keeps one ABI across -std levels"},
 };
+
+constexpr std::string_view kControl{
+    "\x01\x02\x03\x04\x05\x06\x07\x08\x09\x0a\x0b\x0c\x0d\x0e\x0f\x10\x11\x12\x13\x14\x15\x16"
+    "\x17\x18\x19\x1a\x1b\x1c\x1d\x1e\x1f\x7f"};
+
+constexpr int kChildSeconds = 60;
+
+// What the child says: "" when the module loaded and made an instance, else why not.
+void child_check(const std::filesystem::path& file, const detail::ModuleFile& expected, int out) {
+  std::string said;
+  const detail::OpenedModule opened = detail::open_module(file, expected);
+  if (!opened.descriptor) {
+    said = opened.error;
+  } else {
+    try {
+      Plugin* p = opened.descriptor->create();
+      if (!p) said = "its create() returned no instance";
+      delete p;
+    } catch (const std::exception& e) {
+      said = std::string("its create() threw: ") + e.what();
+    } catch (...) {
+      said = "its create() threw";
+    }
+  }
+  said = "done:" + said;
+  for (std::size_t sent = 0; sent < said.size();) {
+    const ssize_t n = ::write(out, said.data() + sent, said.size() - sent);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    sent += static_cast<std::size_t>(n);
+  }
+}
+
+std::string read_child(int in, pid_t child) {
+  std::string got;
+  char buf[4096];
+  for (int waited_ms = 0;;) {
+    pollfd p{in, POLLIN, 0};
+    const int ready = ::poll(&p, 1, 1000);
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0) {
+      if ((waited_ms += 1000) >= kChildSeconds * 1000) {
+        ::kill(child, SIGKILL);
+        return "timeout";
+      }
+      continue;
+    }
+    const ssize_t n = ::read(in, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return got;
+    got.append(buf, static_cast<std::size_t>(n));
+  }
+}
+
+// Loads the module in a child process, so that its constructors (and create())
+// cannot crash, end or change this one; "" when it loads.
+std::string load_in_child(const std::filesystem::path& file, const detail::ModuleFile& expected) {
+  int fds[2];
+  if (::pipe(fds) != 0) return std::string("cannot be checked: pipe: ") + std::strerror(errno);
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if (child < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return std::string("cannot be checked: fork: ") + std::strerror(errno);
+  }
+  if (child == 0) {
+    ::close(fds[0]);
+    child_check(file, expected, fds[1]);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  const std::string said = read_child(fds[0], child);
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (said == "timeout")
+    return "loading it did not finish within " + std::to_string(kChildSeconds) + " s";
+  if (said.rfind("done:", 0) == 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0) return said.substr(5);
+  if (WIFSIGNALED(status))
+    return "loading it killed the process with signal " + std::to_string(WTERMSIG(status)) + " (" +
+           strsignal(WTERMSIG(status)) + ")";
+  return "loading it ended the process with exit status " + std::to_string(WEXITSTATUS(status)) +
+         " (its initialisation or create() called exit)";
+}
 
 }  // namespace
 
@@ -76,6 +175,8 @@ FingerprintCheck check_descriptor(const PluginDescriptor& d) {
     c.refusal = "unknown plugin kind " + std::to_string(d.kind);
   else if (!d.type_name || !*d.type_name)
     c.refusal = "descriptor has no type name";
+  else if (std::string_view(d.type_name).find_first_of(kControl) != std::string_view::npos)
+    c.refusal = "its type name contains control characters";
   else if (!d.create)
     c.refusal = "descriptor has no create function";
   return c;
@@ -84,49 +185,22 @@ FingerprintCheck check_descriptor(const PluginDescriptor& d) {
 ModuleCheck check_module(const std::filesystem::path& file) {
   ModuleCheck m;
   m.file = file.string();
-  const detail::OpenedModule opened = detail::open_module(file);
-  if (!opened.descriptor) {
-    m.load_error = opened.error;
+  const detail::ModuleFile read = detail::read_module_file(file);
+  if (!read.error.empty()) {
+    m.load_error = read.error;
     return m;
   }
-  const PluginDescriptor& d = *opened.descriptor;
   m.descriptor_read = true;
-  m.abi_version = d.abi_version;
+  m.abi_version = read.abi_version;
+  const PluginDescriptor d = read.view();
   m.verdict = check_descriptor(d);
-  if (d.abi_version == kPluginAbiVersion) {
-    m.fingerprint = d.fingerprint ? d.fingerprint : "";
-    m.type = d.type_name ? d.type_name : "";
-    m.summary = d.summary ? d.summary : "";
-    m.kind = d.kind;
-  }
+  if (!read.abi_matches()) return m;
+  m.fingerprint = read.fingerprint;
+  m.type = read.type;
+  m.summary = read.summary;
+  m.kind = read.kind;
+  if (m.verdict.refusal.empty()) m.load_error = load_in_child(file, read);
   return m;
 }
-
-namespace detail {
-
-OpenedModule open_module(const std::filesystem::path& file) {
-  OpenedModule m;
-  try {
-    m.library = std::make_shared<boost::dll::shared_library>(file, boost::dll::load_mode::rtld_now);
-  } catch (const std::exception& e) {
-    // Keep the loader's own words ("undefined symbol: ...") when Boost.DLL quotes them.
-    std::string why = e.what();
-    const std::string tag = "dlerror system message: ";
-    if (auto at = why.find(tag); at != std::string::npos) {
-      why = why.substr(at + tag.size());
-      why = why.substr(0, why.rfind("):"));
-    }
-    m.error = "cannot be loaded: " + why;
-    return m;
-  }
-  if (!m.library->has("taut_plugin_descriptor")) {
-    m.error = "no taut_plugin_descriptor symbol (not a taut plugin?)";
-    return m;
-  }
-  m.descriptor = &m.library->get<const PluginDescriptor>("taut_plugin_descriptor");
-  return m;
-}
-
-}  // namespace detail
 
 }  // namespace taut

@@ -99,7 +99,8 @@ std::unique_ptr<Pipeline::Impl> build_pipeline(const std::string& text, const st
   if (!top) config_error(doc->source(), source, "missing [pipeline] table");
   const Params pipeline_params = make_params(doc, *top, "pipeline", source);
   const std::vector<std::string> ids = read_settings(pipeline_params, impl->settings, registry, source);
-  registry.scan();
+  registry.set_logger(make_logger("plugins", impl->settings.log_level));
+  registry.scan();  // indexes; create() below opens only the modules of the stages
 
   std::set<std::string> seen;
   for (const auto& [key, node] : *doc) {

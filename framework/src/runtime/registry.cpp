@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <cstdlib>
 #include <map>
+#include <mutex>
 #include <vector>
 
+#include <spdlog/sinks/stdout_color_sinks.h>
+
 #include "builtin_plugins.hpp"
+#include "module_file.hpp"
 #include "module_loader.hpp"
 #include "taut/runtime/module_check.hpp"
 #include "taut/core/status.hpp"
@@ -18,13 +22,31 @@ namespace {
 
 struct Entry {
   PluginInfo info;
-  const PluginDescriptor* descriptor = nullptr;
-  std::shared_ptr<boost::dll::shared_library> library;  // null for built-ins
+  detail::ModuleFile file;                    // what the module's file says (not for built-ins)
+  const PluginDescriptor* descriptor = nullptr;  // set once opened (built-ins: always)
+  std::shared_ptr<boost::dll::shared_library> library;
+  bool external = false;     // outside default_plugin_dir()
+  std::string overrides;     // the bundled module whose type this one took
+  std::string refusal;       // why opening it failed
 };
 
 bool is_plugin_file(const fs::path& p) {
   const std::string name = p.filename().string();
   return name.rfind("taut_", 0) == 0 && p.extension() == ".so";
+}
+
+fs::path canonical_or_absolute(const fs::path& p) {
+  std::error_code ec;
+  fs::path c = fs::weakly_canonical(fs::absolute(p), ec);
+  return ec ? fs::absolute(p) : c;
+}
+
+std::shared_ptr<spdlog::logger> default_logger() {
+  static auto sink = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+  auto logger = std::make_shared<spdlog::logger>("plugins", sink);
+  logger->set_pattern("[%n] %l: %v");
+  logger->set_level(spdlog::level::warn);
+  return logger;
 }
 
 }  // namespace
@@ -33,16 +55,66 @@ struct Registry::Impl {
   std::vector<fs::path> extra_paths;
   std::map<std::string, Entry, std::less<>> entries;
   std::vector<BrokenPlugin> broken;
-  std::vector<fs::path> loaded_files;
+  std::vector<fs::path> indexed_files;
+  fs::path bundled_dir = canonical_or_absolute(default_plugin_dir());
+  std::shared_ptr<spdlog::logger> logger = default_logger();
+  std::mutex opening;
 
-  void add(Entry e) {
+  Entry* add(Entry e) {
     const std::string type = e.info.type;
     auto it = entries.find(type);
     if (it != entries.end()) {
-      broken.push_back({e.info.file, "type '" + type + "' is already provided by " + it->second.info.file});
-      return;
+      Entry& first = it->second;
+      if (first.external && first.overrides.empty() && !e.external)
+        first.overrides = e.info.file;
+      broken.push_back({e.info.file, "type '" + type + "' is already provided by " + first.info.file});
+      return nullptr;
     }
-    entries.emplace(type, std::move(e));
+    return &entries.emplace(type, std::move(e)).first->second;
+  }
+
+  // The index entry of a module file, or null (and the reason recorded) if it is refused.
+  Entry* index(const fs::path& abs, bool& seen_before) {
+    const std::string name = abs.string();
+    seen_before = std::find(indexed_files.begin(), indexed_files.end(), abs) != indexed_files.end();
+    if (seen_before) {
+      for (auto& [type, e] : entries)
+        if (e.info.file == name) return &e;
+      return nullptr;
+    }
+    indexed_files.push_back(abs);
+    Entry e;
+    e.file = detail::read_module_file(abs);
+    std::string why = e.file.error;
+    if (why.empty()) why = check_descriptor(e.file.view()).refusal;
+    if (!why.empty()) {
+      broken.push_back({name, why});
+      return nullptr;
+    }
+    e.info = {static_cast<PluginKind>(e.file.kind), e.file.type, e.file.abi_version, name, e.file.summary};
+    e.external = abs.parent_path() != bundled_dir;
+    return add(std::move(e));
+  }
+
+  // Opens a module's library (once); false with e.refusal set if it is refused.
+  bool open(Entry& e) {
+    if (e.descriptor) return true;
+    if (!e.refusal.empty()) return false;
+    detail::OpenedModule opened = detail::open_module(e.info.file, e.file);
+    if (!opened.descriptor) {
+      e.refusal = opened.error;
+      broken.push_back({e.info.file, e.refusal});
+      return false;
+    }
+    e.library = std::move(opened.library);
+    e.descriptor = opened.descriptor;
+    if (e.external)
+      logger->info("loaded plugin module {} (type '{}') from outside the bundled folder {}", e.info.file,
+                   e.info.type, bundled_dir.string());
+    if (!e.overrides.empty())
+      logger->warn("plugin module {} overrides the bundled type '{}' of {}", e.info.file, e.info.type,
+                   e.overrides);
+    return true;
   }
 };
 
@@ -76,34 +148,23 @@ void Registry::scan() {
     for (const auto& e : fs::directory_iterator(dir, ec))
       if (e.is_regular_file(ec) && is_plugin_file(e.path())) files.push_back(e.path());
     std::sort(files.begin(), files.end());
-    for (const fs::path& f : files) load(f);
+    std::lock_guard<std::mutex> lock(impl_->opening);
+    bool seen_before = false;
+    for (const fs::path& f : files) impl_->index(canonical_or_absolute(f), seen_before);
   }
 }
 
 bool Registry::load(const fs::path& file) {
-  std::error_code ec;
-  fs::path abs = fs::weakly_canonical(fs::absolute(file), ec);
-  if (ec) abs = fs::absolute(file);
-  if (std::find(impl_->loaded_files.begin(), impl_->loaded_files.end(), abs) !=
-      impl_->loaded_files.end())
-    return true;
-  impl_->loaded_files.push_back(abs);
-  const std::string name = abs.string();
-  auto fail = [&](const std::string& why) {
-    impl_->broken.push_back({name, why});
-    return false;
-  };
-  detail::OpenedModule opened = detail::open_module(abs);
-  if (!opened.descriptor) return fail(opened.error);
-  const PluginDescriptor& d = *opened.descriptor;
-  if (std::string why = check_descriptor(d).refusal; !why.empty()) return fail(why);
-  Entry e;
-  e.info = {static_cast<PluginKind>(d.kind), d.type_name, d.abi_version, name,
-            d.summary ? d.summary : ""};
-  e.descriptor = &d;
-  e.library = std::move(opened.library);
-  impl_->add(std::move(e));
-  return true;
+  const fs::path abs = canonical_or_absolute(file);
+  std::lock_guard<std::mutex> lock(impl_->opening);
+  bool seen_before = false;
+  Entry* e = impl_->index(abs, seen_before);
+  if (!e) return seen_before;  // as before: refused once, not again
+  return impl_->open(*e);
+}
+
+void Registry::set_logger(std::shared_ptr<spdlog::logger> logger) {
+  if (logger) impl_->logger = std::move(logger);
 }
 
 void Registry::add_builtin(const PluginDescriptor& d) {
@@ -143,10 +204,16 @@ const PluginInfo* Registry::find(std::string_view type) const {
 std::shared_ptr<Plugin> Registry::create(std::string_view type, PluginKind kind) const {
   auto it = impl_->entries.find(type);
   if (it == impl_->entries.end()) throw Error(Code::PluginError, unknown_type_message(type));
-  const Entry& e = it->second;
+  Entry& e = it->second;
   if (e.info.kind != kind)
     throw Error(Code::PluginError, "plugin '" + std::string(type) + "' is a " +
                                        kind_name(e.info.kind) + ", not a " + kind_name(kind));
+  {
+    std::lock_guard<std::mutex> lock(impl_->opening);
+    if (!impl_->open(e))
+      throw Error(Code::PluginError, "plugin '" + std::string(type) + "' (" + e.info.file +
+                                         ") was refused: " + e.refusal);
+  }
   Plugin* raw = nullptr;
   try {
     raw = e.descriptor->create();
