@@ -134,6 +134,7 @@ int run_plugins(const PluginsOptions& o) {
   print_table(rows);
   for (const BrokenPlugin& b : registry.broken())
     std::cout << "refused " << printable(b.file) << ": " << printable(b.reason) << "\n";
+  std::cout << "(read from the files, no module loaded; `taut plugins --check FILE` loads one in a child process)\n";
   return 0;
 }
 

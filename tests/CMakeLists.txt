@@ -43,7 +43,8 @@ list(SORT _test_dirs)
 foreach(dir IN LISTS _test_dirs)
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
     get_filename_component(leaf ${dir} NAME)
-    if(dir MATCHES "/plugins/" AND NOT TARGET taut_plugin_${leaf})
+    file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${dir})  # the checkout's own path may hold "/plugins/"
+    if(rel MATCHES "^plugins/" AND NOT TARGET taut_plugin_${leaf})
       continue()  # plugin not built in this tree
     endif()
     add_subdirectory(${dir})

@@ -197,7 +197,7 @@ TEST(PluginsList, ColumnsAreAlignedAndControlCharactersEscaped) {
       for (const char* col : {"type", "abi", "file", "summary"}) starts.push_back(line.find(col));
       continue;
     }
-    if (header.empty() || line.rfind("refused ", 0) == 0) continue;
+    if (header.empty() || line.rfind("refused ", 0) == 0 || line.rfind("(", 0) == 0) continue;
     ++rows;
     for (const std::size_t at : starts) {
       ASSERT_LT(at, line.size()) << line;
