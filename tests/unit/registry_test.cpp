@@ -1,14 +1,12 @@
 // The plugin registry against real shared objects: good, wrong ABI, wrong
-// build, no descriptor, missing symbol, throwing constructor; and against
-// files made broken here: truncated, of another machine, a descriptor that
-// points nowhere, a module whose initialiser exits, an outside module taking
-// a bundled type.
+// build, no descriptor, missing symbol, throwing constructor, a module whose
+// initialiser exits (never opened by a scan), an outside module taking a
+// bundled type. Broken files: module_file_test.cpp.
 #include "taut/runtime/registry.hpp"
 
 #include <gtest/gtest.h>
 #include <spdlog/sinks/ostream_sink.h>
 
-#include <fstream>
 #include <sstream>
 
 #include "common/io_helpers.hpp"
@@ -178,63 +176,6 @@ TEST(Registry, ADuplicatePluginTypeIsRefusedAndTheFirstKept) {
   EXPECT_NE(r.create<taut::ConfigurationGenerator>("mock_line"), nullptr);
 }
 
-}  // namespace
-
-namespace {
-
-// Every size at which a cut module used to fault inside dlopen (SIGBUS) or be
-// misread: each is refused with the reason, and the registry goes on.
-TEST(Registry, ATruncatedModuleIsRefusedBeforeItIsOpened) {
-  const taut::test_support::TempDir dir("taut_registry");
-  const auto full = std::filesystem::file_size(mock("mock_good"));
-  for (const std::uintmax_t size : {std::uintmax_t{0}, std::uintmax_t{3}, std::uintmax_t{40}, std::uintmax_t{64},
-                                    std::uintmax_t{500}, full / 4, full / 2, full * 3 / 4, full - 1}) {
-    const std::string cut = copy_into(dir, mock("mock_good"), "taut_cut_" + std::to_string(size) + ".so");
-    std::filesystem::resize_file(cut, size);
-    taut::Registry r;
-    EXPECT_FALSE(r.load(cut)) << size;
-    const std::string why = reason_for(r, "taut_cut_" + std::to_string(size) + ".so");
-    EXPECT_TRUE(why.find("truncated") != std::string::npos || why.find("not an ELF file") != std::string::npos)
-        << size << ": " << why;
-  }
-  // In a folder with a good module: that one still works.
-  copy_into(dir, mock("mock_good"), "taut_mock_good.so");
-  taut::Registry r;
-  r.add_search_path(dir.path());
-  r.scan();
-  EXPECT_NE(r.create<taut::ConfigurationGenerator>("mock_line"), nullptr);
-  EXPECT_NE(reason_for(r, "taut_cut_500.so").find("truncated"), std::string::npos) << reason_for(r, "cut_500");
-}
-
-TEST(Registry, AModuleOfAnotherMachineSaysWrongArchitecture) {
-  const taut::test_support::TempDir dir("taut_registry");
-  const std::string arm = copy_into(dir, mock("mock_good"), "taut_arm.so");
-  {
-    std::fstream f(arm, std::ios::in | std::ios::out | std::ios::binary);
-    f.seekp(18);  // e_machine, little-endian
-    const char aarch64[2] = {static_cast<char>(183), 0};
-    f.write(aarch64, 2);
-  }
-  taut::Registry r;
-  EXPECT_FALSE(r.load(arm));
-  const std::string why = reason_for(r, "taut_arm.so");
-  EXPECT_NE(why.find("wrong architecture: built for aarch64 (e_machine 183)"), std::string::npos) << why;
-}
-
-TEST(Registry, ADescriptorPointingOutsideTheModuleIsRefusedUnread) {
-  taut::Registry r;
-  EXPECT_FALSE(r.load(hostile("bad_pointer")));
-  EXPECT_NE(reason_for(r, "bad_pointer").find("type_name points outside the module"), std::string::npos)
-      << reason_for(r, "bad_pointer");
-}
-
-TEST(Registry, AnotherSpdlogInTheFingerprintIsRefused) {
-  taut::Registry r;
-  EXPECT_FALSE(r.load(hostile("old_spdlog")));
-  EXPECT_NE(reason_for(r, "old_spdlog").find("built with spdlog=0.9.0"), std::string::npos)
-      << reason_for(r, "old_spdlog");
-}
-
 // scan() runs no module code: the module whose initialiser calls _exit(3)
 // would end this test program if it were opened.
 TEST(Registry, ScanIndexesWithoutRunningModuleCode) {
@@ -297,3 +238,4 @@ TEST(Registry, OutsideModulesAreLoggedAndABundledTypeTakenIsWarnedOnce) {
 }
 
 }  // namespace
+

@@ -1,5 +1,6 @@
 #include "taut/runtime/module_check.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -76,7 +77,7 @@ void child_check(const std::filesystem::path& file, const detail::ModuleFile& ex
       said = "its create() threw";
     }
   }
-  said = "done:" + said;
+  said = "done:" + said + '\0';  // the NUL ends the message, whoever else holds the pipe
   for (std::size_t sent = 0; sent < said.size();) {
     const ssize_t n = ::write(out, said.data() + sent, said.size() - sent);
     if (n < 0 && errno == EINTR) continue;
@@ -103,6 +104,7 @@ std::string read_child(int in, pid_t child) {
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return got;
     got.append(buf, static_cast<std::size_t>(n));
+    if (const auto end = got.find('\0'); end != std::string::npos) return got.substr(0, end);
   }
 }
 
@@ -110,7 +112,7 @@ std::string read_child(int in, pid_t child) {
 // cannot crash, end or change this one; "" when it loads.
 std::string load_in_child(const std::filesystem::path& file, const detail::ModuleFile& expected) {
   int fds[2];
-  if (::pipe(fds) != 0) return std::string("cannot be checked: pipe: ") + std::strerror(errno);
+  if (::pipe2(fds, O_CLOEXEC) != 0) return std::string("cannot be checked: pipe: ") + std::strerror(errno);
   std::cout.flush();
   std::cerr.flush();
   std::fflush(nullptr);

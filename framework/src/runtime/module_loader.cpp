@@ -9,6 +9,19 @@ namespace taut::detail {
 
 OpenedModule open_module(const std::filesystem::path& file, const ModuleFile& expected) {
   OpenedModule m;
+  // Read again just before dlopen: a file replaced since it was indexed is not opened unchecked.
+  const ModuleFile now = read_module_file(file);
+  if (!now.error.empty()) {
+    m.error = now.error;
+    return m;
+  }
+  if (now.descriptor_at != expected.descriptor_at || now.abi_version != expected.abi_version ||
+      now.kind != expected.kind || now.type != expected.type || now.fingerprint != expected.fingerprint ||
+      now.summary != expected.summary ||
+      now.create_at != expected.create_at) {
+    m.error = "the file changed after it was read (its descriptor differs)";
+    return m;
+  }
   try {
     m.library = std::make_shared<boost::dll::shared_library>(file, boost::dll::load_mode::rtld_now);
   } catch (const std::exception& e) {
