@@ -6,7 +6,7 @@
 // Index first, load on use. scan() reads each module as a file and runs none
 // of its code: the ELF checks (a complete 64-bit shared object of this
 // machine) and the descriptor, read from the file with its pointers checked
-// to point into the module (runtime/module_file.hpp), then the descriptor's
+// to point into the module (framework/src/runtime/module_file.hpp), then its
 // ABI version, build fingerprint and kind (the rule is in module_check.hpp).
 // A module is opened (dlopen with RTLD_NOW, which runs its constructors; a
 // missing symbol is refused here, not at its first call) only when an
