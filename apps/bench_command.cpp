@@ -10,6 +10,8 @@
 
 #include "child_process.hpp"
 #include "commands.hpp"
+#include "plugin_path_option.hpp"
+#include "seed_option.hpp"
 #include "interrupt.hpp"
 #include "progress.hpp"
 #include "results_csv.hpp"
@@ -25,7 +27,7 @@ namespace {
 
 struct BenchOptions {
   std::string sweep_file, map, out, shard, plans_dir;
-  std::vector<std::string> scens, configs, merge;
+  std::vector<std::string> scens, configs, merge, plugin_paths;
   std::vector<int> agents;
   std::vector<std::uint64_t> seeds;
   std::optional<int> jobs;
@@ -144,6 +146,7 @@ int run_bench(const BenchOptions& o) {
                                       std::to_string(r.key.seed), "--keep-invalid", "--quiet", "--out",
                                       base + ".json"};
         if (sweep.time_limit) argv.insert(argv.end(), {"--time-limit", std::to_string(*sweep.time_limit)});
+        for (const std::string& a : plugin_path_arguments(o.plugin_paths)) argv.push_back(a);
         children.spawn(static_cast<int>(next), argv, base + ".log", kill_after);
         ++next;
       }
@@ -198,7 +201,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--agents", o->agents, "agent counts, e.g. 10,20,50")->delimiter(',');
   cmd->add_option("--config", o->configs, "pipeline(s): a bundled name (default, raw, ...) or a .toml path")
       ->delimiter(',');
-  cmd->add_option("--seeds", o->seeds, "seeds, e.g. 0,1,2 (default 0)")->delimiter(',');
+  cmd->add_option("--seeds", o->seeds, "seeds, e.g. 0,1,2 (default 0)")->delimiter(',')->check(non_negative_integer());
   cmd->add_option("--jobs,-j", o->jobs, "runs at a time (default: the sweep file's, else 1)");
   cmd->add_option("--time-limit", o->time_limit, "seconds per run (default: each config's own)");
   cmd->add_option("--kill-after", o->kill_after,
@@ -207,6 +210,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--shard", o->shard, "K/N: only every N-th run starting at run K (0 <= K < N)");
   cmd->add_option("--plans", o->plans_dir, "keep every run's plan file in this folder");
   cmd->add_option("--merge", o->merge, "join results CSVs into --out, dropping duplicate runs")->expected(1, -1);
+  add_plugin_path_option(cmd, o->plugin_paths, "extra plugin folder for every run (repeatable)");
   cmd->add_flag("--dry-run", o->dry_run, "list the runs (after --shard) and exit");
   cmd->callback([o, &exit_code] { exit_code = run_bench(*o); });
 }

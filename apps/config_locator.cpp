@@ -38,6 +38,15 @@ std::string locate_config(const std::string& name) {
   return first_existing(candidates);
 }
 
+std::string locate_named_config(const std::string& name_or_path) {
+  std::error_code ec;
+  const fs::path p(name_or_path);
+  const bool is_path = name_or_path.find('/') != std::string::npos || p.extension() == ".toml";
+  if (is_path || name_or_path.empty() || fs::exists(p, ec)) return name_or_path;
+  const std::string bundled = locate_config(name_or_path + ".toml");
+  return fs::exists(bundled, ec) ? bundled : name_or_path;
+}
+
 std::string locate_shipped(const std::string& relative) {
   const fs::path rel(relative);
   std::vector<fs::path> candidates;

@@ -11,6 +11,12 @@ namespace taut::cli {
 // compiled in: an installed taut works wherever its prefix is.
 std::string locate_config(const std::string& name);
 
+// A --config argument: a path as given, or a bundled config's name (no '/'
+// and no .toml, e.g. "raw") located like locate_config(name + ".toml"), as
+// bench's --config takes them. A name that is neither stays as given, so the
+// error names it.
+std::string locate_named_config(const std::string& name_or_path);
+
 // <dir of the running taut>/<data dir> (../share/taut), or "" if unknown.
 std::string data_dir();
 

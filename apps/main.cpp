@@ -3,8 +3,10 @@
 // Exit codes (taut::Code): 0 solved; 10 no solution, 11 plan failed
 // validation; 20 time limit, 21 cancelled, 22 out of memory; 30 input file
 // error, 31 config error, 32 plugin error, 33 usage error, 39 internal error.
+#include <algorithm>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "taut/core/status.hpp"
@@ -28,6 +30,47 @@ std::string unknown_subcommand(CLI::App& app, int argc, char** argv) {
     names += (names.empty() ? "" : ", ") + sub->get_name();
   }
   return "unknown subcommand '" + std::string(argv[1]) + "' (subcommands: " + names + "; see --help)";
+}
+
+// Edit distance (insertions, deletions, substitutions) of two short words.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// "unknown option --confg; did you mean --config?" for the first argument
+// that looks like an option the (sub)command does not have, else "".
+std::string unknown_option(CLI::App& app, int argc, char** argv) {
+  const std::vector<CLI::App*> parsed = app.get_subcommands();
+  CLI::App* cmd = parsed.empty() ? &app : parsed.back();
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.size() < 3 || arg.rfind("--", 0) != 0) continue;
+    const std::string name = arg.substr(2, arg.find('=') - std::min<std::size_t>(2, arg.find('=')));
+    if (cmd->get_option_no_throw("--" + name) || app.get_option_no_throw("--" + name)) continue;
+    std::string best;
+    std::size_t best_distance = std::max<std::size_t>(2, name.size() / 3) + 1;
+    for (const CLI::Option* opt : cmd->get_options())
+      for (const std::string& candidate : opt->get_lnames())
+        if (const std::size_t d = edit_distance(name, candidate); d < best_distance) {
+          best = candidate;
+          best_distance = d;
+        }
+    const std::string where = cmd == &app ? "" : cmd->get_name() + ": ";
+    return where + "unknown option --" + name + (best.empty() ? "" : "; did you mean --" + best + "?") +
+           " (see --help)";
+  }
+  return {};
 }
 
 }  // namespace
@@ -59,6 +102,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::ExtrasError& e) {
+    std::string message = taut::cli::unknown_subcommand(app, argc, argv);
+    if (message.empty()) message = taut::cli::unknown_option(app, argc, argv);
+    return taut::cli::report_error(static_cast<int>(taut::Code::UsageError),
+                                   message.empty() ? std::string(e.what()) + " (see --help)" : message);
   } catch (const CLI::ParseError& e) {
     const std::string unknown = taut::cli::unknown_subcommand(app, argc, argv);
     return taut::cli::report_error(static_cast<int>(taut::Code::UsageError),

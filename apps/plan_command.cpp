@@ -6,16 +6,21 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
 
+#include <toml++/toml.h>
+
 #include "commands.hpp"
 #include "config_locator.hpp"
 #include "keep_invalid.hpp"
+#include "map_flag.hpp"
 #include "render/mapf_vis_file.hpp"
 #include "interrupt.hpp"
 #include "plugin_path_option.hpp"
+#include "seed_option.hpp"
 #include "taut/io/instance.hpp"
 #include "taut/io/movingai.hpp"
 #include "taut/io/plan_file.hpp"
@@ -80,6 +85,41 @@ std::string summary(const Query& q, const PipelineResult& r) {
   return os.str();
 }
 
+// A lifelong config (one with [tasks] or [runner]) is `taut run`'s, not a
+// pipeline for one plan: refused with a usage error saying so.
+void refuse_lifelong_config(const std::string& path) {
+  toml::table doc;
+  try {
+    doc = toml::parse_file(path);
+  } catch (const std::exception&) {
+    return;  // not readable as TOML: Pipeline::from_file says why
+  }
+  for (const char* table : {"tasks", "runner"})
+    if (doc[table].as_table())
+      throw Error(Code::UsageError, "plan: " + path + " is a lifelong config (it has [" + table +
+                                        "]): run it with taut run --config " + path);
+}
+
+// --config (a path or a bundled name), or the default pipeline.
+std::string config_path(const PlanOptions& o) {
+  return o.config.empty() ? locate_config("default.toml") : locate_named_config(o.config);
+}
+
+Pipeline load_pipeline(const PlanOptions& o, Registry& registry) {
+  const std::string path = config_path(o);
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) refuse_lifelong_config(path);
+  return Pipeline::from_file(path, registry);
+}
+
+// The message of a failed run; an invalid plan says how to keep it.
+std::string failure_message(const PlanOptions& o, const PipelineResult& r) {
+  std::string m = r.status.describe();
+  if (r.status.code == Code::InvalidPlan && !o.keep_invalid)
+    m += " (--keep-invalid --out F writes the plan anyway, with what the validator found)";
+  return m;
+}
+
 int run_plan(const PlanOptions& o) {
   if (o.scen.empty() == (o.random == 0))
     return report_error(static_cast<int>(Code::UsageError),
@@ -90,8 +130,7 @@ int run_plan(const PlanOptions& o) {
     return report_error(static_cast<int>(Code::UsageError), "plan: --random needs N > 0");
   Registry registry;
   add_plugin_paths(registry, o.plugin_paths);
-  Pipeline pipeline = Pipeline::from_file(o.config.empty() ? locate_config("default.toml") : o.config,
-                                          registry);
+  Pipeline pipeline = load_pipeline(o, registry);
   if (o.time_limit) {
     try {
       pipeline.set_time_limit(*o.time_limit);
@@ -103,6 +142,7 @@ int run_plan(const PlanOptions& o) {
   if (o.map.empty() && !pipeline.has_graph_stage())
     return report_error(static_cast<int>(Code::UsageError),
                         "plan: --map is required (the pipeline has no graph stage)");
+  refuse_ignored_map(o.map, config_path(o), pipeline);
   const double radius = o.radius.value_or(pipeline.settings().radius);
   if (!(radius > 0.0 && radius < 0.5))
     return report_error(static_cast<int>(Code::UsageError), "plan: --radius must be in (0, 0.5)");
@@ -122,7 +162,7 @@ int run_plan(const PlanOptions& o) {
   if (o.keep_invalid && r.status.code == Code::InvalidPlan && !o.out.empty() && !interrupted())
     write_invalid_plan(to_plan_file(grid, q, r), r.validation, o.out);
   if (plan_usable && !o.quiet) std::cout << summary(q, r) << '\n';
-  if (!r.status.ok()) return report_error(static_cast<int>(r.status.code), r.status.describe());
+  if (!r.status.ok()) return report_error(static_cast<int>(r.status.code), failure_message(o, r));
   return 0;
 }
 
@@ -135,14 +175,11 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--scen", o->scen, "MovingAI .scen file: plan its first --agents entries");
   cmd->add_option("--agents", o->agents, "number of scenario entries to plan");
   cmd->add_option("--random", o->random, "plan N random start/goal pairs instead of a scenario");
-  cmd->add_option("--config", o->config, "pipeline TOML (default: configs/default.toml)");
+  cmd->add_option("--config", o->config,
+                  "pipeline: a bundled name (default, raw, ...) or a .toml path (default: configs/default.toml)");
   cmd->add_option("--radius", o->radius, "agent radius in cells, in (0, 0.5) (default: the pipeline's)");
   cmd->add_option("--seed", o->seed, "seed for --random and the planners' tie-breaking (default 0)")
-      ->check(CLI::Validator(
-          [](std::string& s) {
-            return s.find('-') == std::string::npos ? std::string() : "must be a non-negative integer";
-          },
-          "UINT", "non-negative"));
+      ->check(non_negative_integer());
   cmd->add_option("--time-limit", o->time_limit,
                   "seconds for the whole run; overrides the pipeline's time_limit (default: its)");
   cmd->add_option("--out", o->out, "write the plan file (JSON) here");

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "plugin_path_option.hpp"
 #include "render/plan_drawing.hpp"
 #include "render/png_canvas.hpp"
 #include "render/render_input.hpp"
@@ -24,6 +25,7 @@ struct RenderOptions {
   std::string out;
   std::optional<int> scale;
   std::optional<double> from, to;
+  std::vector<std::string> plugin_paths;  // checked like everywhere; render loads no plugin
   bool quiet = false;
 };
 
@@ -79,6 +81,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--scale", o->scale, "pixels per cell for .svg/.png (default: about 1600 px across)");
   cmd->add_option("--from", o->from, "html: show the plan from this time on (long lifelong runs)");
   cmd->add_option("--to", o->to, "html: show the plan up to this time");
+  add_plugin_path_option(cmd, o->plugin_paths, "extra plugin folder (repeatable; render loads no plugin)");
   cmd->add_flag("--quiet,-q", o->quiet, "print nothing on success");
   cmd->callback([o, &exit_code] { exit_code = run_render(*o); });
 }

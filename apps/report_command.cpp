@@ -13,6 +13,7 @@
 
 #include "commands.hpp"
 #include "config_locator.hpp"
+#include "plugin_path_option.hpp"
 #include "report_tables.hpp"
 #include "results_csv.hpp"
 #include "taut/core/status.hpp"
@@ -30,6 +31,7 @@ struct ReportOptions {
   bool no_plots = false;
   ReportRoles roles;
   std::string smooth;
+  std::vector<std::string> plugin_paths;  // checked like everywhere; report loads no plugin
 };
 
 // Runs python3 on the plot script; returns the image files it wrote (their
@@ -99,6 +101,7 @@ void add_report_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--smooth", o->smooth, "config label of smoothing without repair (default: smooth_lb or smooth)");
   cmd->add_option("--pibt4", o->roles.pibt4, "config label of the 4-connected pipeline (default: pibt4)");
   cmd->add_option("--naive", o->roles.naive, "config label of naive string pulling (default: naive_pull)");
+  add_plugin_path_option(cmd, o->plugin_paths, "extra plugin folder (repeatable; report loads no plugin)");
   cmd->callback([o, &exit_code] { exit_code = run_report(*o); });
 }
 

@@ -1,16 +1,21 @@
 // taut run: a lifelong task stream through the receding-horizon runner.
 #include <malloc.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <random>
+#include <sstream>
 #include <unordered_set>
 
 #include "commands.hpp"
 #include "config_locator.hpp"
 #include "interrupt.hpp"
+#include "map_flag.hpp"
+#include "plugin_path_option.hpp"
 #include "run_report.hpp"
+#include "seed_option.hpp"
 #include "taut/io/compact_plan.hpp"
 #include "taut/io/instance.hpp"
 #include "taut/io/lorr.hpp"
@@ -25,13 +30,19 @@ struct RunOptions {
   std::optional<int> agents;
   std::optional<std::int64_t> steps;
   std::optional<double> rate;
-  std::optional<int> errands;
+  std::optional<std::int64_t> errands;
   std::uint64_t seed = 0;
   bool quiet = false;
   std::vector<std::string> plugin_paths;
 };
 
 [[noreturn]] void fail(Code c, const std::string& m) { throw Error(c, m); }
+
+std::string number(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
 
 // `extra` more starts, seeded, on free cells of the largest component not
 // used yet.
@@ -69,45 +80,63 @@ void keep_freed_memory() {
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
 }
 
-int run_lifelong(const RunOptions& o) {
-  keep_freed_memory();
+// The flags on their own, before anything is read: usage errors (33) with
+// the bounds of LifelongLimits.
+void check_flags(const RunOptions& o) {
+  using L = LifelongLimits;
   if (!o.problem.empty() && !o.map.empty())
     fail(Code::UsageError, "run: give either --problem P.json or --map M.map, not both");
   // Without --tasks, the config's [tasks] table (a custom source) serves the map.
   if (!o.map.empty() && !o.agents) fail(Code::UsageError, "run: --map needs --agents N");
   if (o.agents && *o.agents <= 0) fail(Code::UsageError, "run: --agents must be positive");
-  if (o.steps && *o.steps <= 0) fail(Code::UsageError, "run: --steps must be positive");
-  if (o.rate && !(*o.rate >= 0.0)) fail(Code::InputError, "--rate " + std::to_string(*o.rate) + ": must be >= 0");
-  if (o.errands && *o.errands < 1) fail(Code::InputError, "--errands: must be >= 1");
-  const std::string config = o.config.empty() ? locate_config("lifelong.toml") : o.config;
+  if (o.steps && (*o.steps <= 0 || *o.steps > L::kMaxSteps))
+    fail(Code::UsageError, "run: --steps must be in [1, " + std::to_string(L::kMaxSteps) + "]");
+  if (o.rate && !(*o.rate >= 0.0 && *o.rate <= L::kMaxRate))  // NaN and inf too
+    fail(Code::UsageError, "run: --rate " + number(*o.rate) + ": must be in [0, " +
+                               std::to_string(std::int64_t(L::kMaxRate)) + "] (tasks per step)");
+  if (o.errands && (*o.errands < 1 || *o.errands > L::kMaxErrands))
+    fail(Code::UsageError, "run: --errands " + std::to_string(*o.errands) + ": must be in [1, " +
+                               std::to_string(L::kMaxErrands) + "] (errands per task)");
+}
 
-  Registry registry;
-  for (const std::string& dir : o.plugin_paths) registry.add_search_path(dir);
-  std::string problem_path = o.problem;
-  if (problem_path.empty() && o.map.empty()) {
-    // The config's default problem ([runner] problem, relative to the file).
-    problem_path = lifelong_default_problem(config);
-    if (problem_path.empty()) fail(Code::UsageError, "run: give --problem P.json or --map M.map");
-  }
-  std::vector<ConfigOverride> overrides;
-  std::optional<LorrProblem> lorr;
-  if (!problem_path.empty()) {
-    lorr = read_lorr_problem(problem_path);
-    overrides.push_back({"tasks", "type", std::string("lorr")});
-    overrides.push_back({"tasks", "file", lorr->task_file});
-    overrides.push_back({"tasks", "reveal", lorr->num_tasks_reveal});
+// What the command line gives the task source: its type (a config override,
+// the one key of [tasks] the CLI sets) and the values it passes through the
+// source's context instead of writing them into the source's table.
+struct TaskChoice {
+  std::vector<ConfigOverride> type;
+  TaskSourceOverrides values;
+};
+
+TaskChoice choose_tasks(const RunOptions& o, const std::optional<LorrProblem>& lorr) {
+  TaskChoice t;
+  if (lorr) {
+    t.type.push_back({"tasks", "type", std::string("lorr")});
+    t.values.file = lorr->task_file;
+    t.values.reveal = lorr->num_tasks_reveal;
   } else if (o.tasks == "random") {
-    overrides.push_back({"tasks", "type", std::string("random")});
+    t.type.push_back({"tasks", "type", std::string("random")});
   } else if (!o.tasks.empty()) {
-    overrides.push_back({"tasks", "type", std::string("timed_file")});
-    overrides.push_back({"tasks", "file", o.tasks});
+    t.type.push_back({"tasks", "type", std::string("timed_file")});
+    t.values.file = o.tasks;
   }
-  if (o.rate) overrides.push_back({"tasks", "rate", *o.rate});
-  if (o.errands) overrides.push_back({"tasks", "errands", std::int64_t(*o.errands)});
-  LifelongConfig c = load_lifelong_config(config, registry, overrides);
-  const std::string map = lorr ? lorr->map_file : o.map;
-  const Grid grid = c.pipeline.build_graph({map}, Deadline::never());
+  t.values.rate = o.rate;
+  t.values.errands = o.errands;
+  return t;
+}
 
+// --rate and --errands are for the built-in random source: refused, naming
+// the flag, for any other (a custom source reads its own keys).
+void check_source_takes_flags(const RunOptions& o, const std::string& type, bool lorr) {
+  if (type == "random") return;
+  const std::string whose = lorr ? "the LoRR problem's task source \"lorr\""
+                                 : "the task source \"" + type + "\"";
+  for (const auto& [flag, given] : {std::pair{"--rate", o.rate.has_value()}, {"--errands", o.errands.has_value()}})
+    if (given)
+      fail(Code::UsageError, std::string("run: ") + flag + " is for random tasks (--tasks random); " + whose +
+                                 " does not take it" + (lorr ? "" : ": set its keys in the config's [tasks] table"));
+}
+
+std::vector<CellId> team_starts(const RunOptions& o, const std::optional<LorrProblem>& lorr, const Grid& grid) {
   std::vector<CellId> starts;
   if (lorr) {
     starts = read_lorr_agents(lorr->agent_file, grid);
@@ -117,10 +146,43 @@ int run_lifelong(const RunOptions& o) {
   } else {
     draw_starts(grid, starts, *o.agents, o.seed);
   }
+  return starts;
+}
+
+int run_lifelong(const RunOptions& o) {
+  keep_freed_memory();
+  check_flags(o);
+  const std::string config = o.config.empty() ? locate_config("lifelong.toml") : locate_named_config(o.config);
+
+  Registry registry;
+  add_plugin_paths(registry, o.plugin_paths);
+  std::string problem_path = o.problem;
+  if (problem_path.empty() && o.map.empty()) {
+    // The config's default problem ([runner] problem, relative to the file).
+    problem_path = lifelong_default_problem(config);
+    if (problem_path.empty()) fail(Code::UsageError, "run: give --problem P.json or --map M.map");
+  }
+  std::optional<LorrProblem> lorr;
+  if (!problem_path.empty()) lorr = read_lorr_problem(problem_path);
+  TaskChoice tasks = choose_tasks(o, lorr);
+  LifelongConfig c = load_lifelong_config(config, registry, tasks.type);
+  check_source_takes_flags(o, c.source_type, lorr.has_value());
+  refuse_ignored_map(o.map, config, c.pipeline);
+  const std::string map = lorr ? lorr->map_file : o.map;
+  const Grid grid = c.pipeline.build_graph({map}, Deadline::never());
+
+  const std::vector<CellId> starts = team_starts(o, lorr, grid);
   std::vector<Agent> agents;
   for (std::size_t i = 0; i < starts.size(); ++i) agents.push_back({int(i), c.pipeline.settings().radius});
   const std::int64_t steps = o.steps.value_or(c.steps);
-  if (Status st = c.source->start({&grid, map, agents.size(), o.seed}); !st.ok()) fail(st.code, st.message);
+  TaskSourceContext context;
+  context.grid = &grid;
+  context.map_path = map;
+  context.agents = agents.size();
+  context.seed = o.seed;
+  context.overrides = tasks.values;
+  if (Status st = c.source->start(context); !st.ok())
+    fail(st.code, (st.code == Code::ConfigError ? config + ": " : "") + st.message);
 
   // Outputs: compact unless the name ends in .json (converted at the end).
   const bool json = o.out.size() > 5 && o.out.substr(o.out.size() - 5) == ".json";
@@ -136,6 +198,7 @@ int run_lifelong(const RunOptions& o) {
   RunStats stats;
   const Deadline deadline(Deadline::Clock::time_point::max(), interrupt_flag());
   const Status st = runner.run(agents, starts, steps, o.seed, deadline, report, stats);
+  report.end_progress();
   const bool stopped = st.code == Code::Cancelled || st.code == Code::Timeout;
   if (!st.ok() && !stopped) fail(st.code, st.describe());
   const Stats summary = report.summary(stats, agents.size());
@@ -159,14 +222,16 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--map", o->map, "MovingAI .map file (with --agents; tasks from --tasks or the config's [tasks])");
   cmd->add_option("--agents", o->agents, "number of agents (beyond the agents file: extra starts drawn, seeded)");
   cmd->add_option("--tasks", o->tasks, "\"random\" or a timed task file (see README)");
-  cmd->add_option("--steps", o->steps, "steps to run (default: the config's runner.steps)");
-  cmd->add_option("--config", o->config, "lifelong config TOML (default: configs/lifelong.toml)");
-  cmd->add_option("--seed", o->seed, "seed for drawn starts, random tasks and tie-breaking (default 0)");
-  cmd->add_option("--rate", o->rate, "random tasks: new tasks per step");
-  cmd->add_option("--errands", o->errands, "random tasks: errands per task");
+  cmd->add_option("--steps", o->steps, "steps to run, at most 100000000 (default: the config's runner.steps)");
+  cmd->add_option("--config", o->config,
+                  "lifelong config: a bundled name (lifelong, ...) or a .toml path (default: configs/lifelong.toml)");
+  cmd->add_option("--seed", o->seed, "seed for drawn starts, random tasks and tie-breaking (default 0)")
+      ->check(non_negative_integer());
+  cmd->add_option("--rate", o->rate, "random tasks: new tasks per step, in [0, 10000]");
+  cmd->add_option("--errands", o->errands, "random tasks: errands per task, in [1, 1000]");
   cmd->add_option("--out", o->out, "executed trajectories: .json (taut-plan) or any other name (compact form)");
   cmd->add_option("--csv", o->csv, "one row per step");
-  cmd->add_option("--plugin-path", o->plugin_paths, "extra plugin folder (repeatable)");
+  add_plugin_path_option(cmd, o->plugin_paths);
   cmd->add_flag("--quiet,-q", o->quiet, "no progress and no summary");
   cmd->callback([o, &exit_code] { exit_code = run_lifelong(*o); });
 }

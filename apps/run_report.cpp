@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -12,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "progress.hpp"
 #include "taut/core/status.hpp"
 
 namespace taut::cli {
@@ -25,6 +27,9 @@ double percentile(std::vector<float> v, double q) {
   return v[k];
 }
 
+// From this share of idle agent-steps on, the summary says tasks were the limit.
+constexpr double kTasksLimitFraction = 0.2;
+
 double peak_rss_mb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -35,7 +40,12 @@ double peak_rss_mb() {
 
 RunReport::RunReport(std::unique_ptr<CompactPlanWriter> plan, const std::string& csv_path,
                      std::int64_t steps, bool quiet)
-    : plan_(std::move(plan)), csv_path_(csv_path), steps_(steps), quiet_(quiet), tty_(::isatty(2) != 0) {
+    : plan_(std::move(plan)),
+      csv_path_(csv_path),
+      steps_(steps),
+      quiet_(quiet),
+      tty_(::isatty(2) != 0),
+      start_(std::chrono::steady_clock::now()) {
   if (!csv_path_.empty()) {
     const std::filesystem::path t(csv_path_);
     csv_temp_ = ((t.has_parent_path() ? t.parent_path() : ".") /
@@ -45,9 +55,12 @@ RunReport::RunReport(std::unique_ptr<CompactPlanWriter> plan, const std::string&
     if (!csv_) throw Error(Code::InputError, csv_path_ + ": cannot write: " + std::strerror(errno));
     std::fputs("step,tasks_finished,errands_finished,planning_ms,idle,stalled,cpu_ms\n", csv_);
   }
-  step_ms_.reserve(std::size_t(steps));
-  step_cpu_ms_.reserve(std::size_t(steps));
-  step_tasks_.reserve(std::size_t(steps));
+  // Room for the run's numbers up front, but never more than a few MB: the
+  // vectors grow past it as steps come.
+  const std::size_t room = std::size_t(std::clamp<std::int64_t>(steps, 0, 1 << 18));
+  step_ms_.reserve(room);
+  step_cpu_ms_.reserve(room);
+  step_tasks_.reserve(room);
 }
 
 RunReport::~RunReport() {
@@ -65,32 +78,41 @@ void RunReport::on_step(const StepRecord& r) {
   step_ms_.push_back(float(r.planning_ms));
   step_cpu_ms_.push_back(float(r.cpu_ms));
   step_tasks_.push_back(r.tasks_finished);
-  finished_ += r.tasks_finished;
+  totals_.add(r);
   if (csv_)
     std::fprintf(csv_, "%lld,%d,%d,%.4f,%d,%d,%.4f\n", static_cast<long long>(r.step), r.tasks_finished,
                  r.errands_finished, r.planning_ms, r.idle, r.stalled, r.cpu_ms);
   if (quiet_) return;
   const std::int64_t done = r.step + 1;
-  double ms = 0.0;
-  for (float m : step_ms_) ms += m;
-  ms /= double(step_ms_.size());
-  const double rate = double(finished_) / double(done);
+  const double ms = totals_.planning_ms_mean();
+  const double rate = double(totals_.tasks_finished()) / double(done);
+  const long long finished = static_cast<long long>(totals_.tasks_finished());
   if (tty_) {
     if (done % 10 != 0 && done != steps_) return;
-    const int width = 30, fill = int(width * done / std::max<std::int64_t>(1, steps_));
-    std::fprintf(stderr, "\r[%s%s] step %lld/%lld  tasks %lld  %.2f/step  %.1f ms/step ",
+    const int width = 30, fill = int(width * std::min(done, steps_) / std::max<std::int64_t>(1, steps_));
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const std::string eta =
+        done >= steps_ ? "0s" : Progress::format_seconds(elapsed / double(done) * double(steps_ - done));
+    std::fprintf(stderr, "\r[%s%s] step %lld/%lld  tasks %lld  %.2f/step  %.1f ms/step  ETA %s\033[K",
                  std::string(std::size_t(fill), '#').c_str(), std::string(std::size_t(width - fill), '.').c_str(),
-                 static_cast<long long>(done), static_cast<long long>(steps_), static_cast<long long>(finished_),
-                 rate, ms);
-    if (done == steps_) std::fputc('\n', stderr);
+                 static_cast<long long>(done), static_cast<long long>(steps_), finished, rate, ms, eta.c_str());
+    bar_open_ = true;
+    if (done == steps_) end_progress();
+    else std::fflush(stderr);
   } else {
     const std::int64_t every = std::max<std::int64_t>(100, steps_ / 20);
     if (done / every == last_line_ && done != steps_) return;
     last_line_ = done / every;
     std::fprintf(stderr, "step %lld/%lld: %lld tasks finished, %.2f tasks/step, %.1f ms/step\n",
-                 static_cast<long long>(done), static_cast<long long>(steps_), static_cast<long long>(finished_),
-                 rate, ms);
+                 static_cast<long long>(done), static_cast<long long>(steps_), finished, rate, ms);
   }
+}
+
+void RunReport::end_progress() {
+  if (!bar_open_) return;
+  std::fputc('\n', stderr);
+  std::fflush(stderr);
+  bar_open_ = false;
 }
 
 Stats RunReport::summary(const RunStats& s, std::size_t agents) const {
@@ -121,6 +143,7 @@ Stats RunReport::summary(const RunStats& s, std::size_t agents) const {
     if (auto it = s.stage_totals.find(k); it != s.stage_totals.end()) out[std::string("generator_") + k] = it->second;
   if (auto it = s.stage_totals.find("conflicts_found"); it != s.stage_totals.end()) out["conflicts_repaired"] = it->second;
   out["collisions"] = 0.0;  // every window validated before it was written
+  out["idle_without_task_fraction"] = totals_.starved_fraction();
   // No collapse: tasks per step over the last 500 steps against the best
   // 500-step window.
   const std::size_t span = std::min<std::size_t>(500, step_tasks_.size());
@@ -163,7 +186,11 @@ std::string RunReport::text(const Stats& m, const RunStats& s) const {
      << static_cast<long long>(m.count("generator_distance_tables_reused") ? m.at("generator_distance_tables_reused")
                                                                             : 0.0)
      << ", runner " << s.runner_tables_built << "/" << s.runner_tables_reused << "\n";
-  if (m.count("no_collapse_ratio"))
+  // Throughput capped by the task stream, not by the planner.
+  if (m.at("idle_without_task_fraction") >= kTasksLimitFraction)
+    os << "tasks were the limit: " << 100.0 * m.at("idle_without_task_fraction")
+       << "% of agent-steps idle with no task waiting\n";
+  if (m.count("no_collapse_ratio") && m.at("steps") > 500.0)
     os << "tasks per step: last 500 steps " << m.at("tasks_per_step_last_500") << ", best 500-step window "
        << m.at("tasks_per_step_best_500") << ", ratio " << m.at("no_collapse_ratio") << "\n";
   os << "tasks per 100 steps:";

@@ -1,12 +1,15 @@
 #pragma once
 // taut run's observer: writes each executed window to the plan output and a
 // CSV row per step, keeps the per-step numbers the summary needs (a few
-// numbers per step, never the trajectories), and shows progress.
+// numbers per step, never the trajectories), and shows progress: a bar with
+// an ETA on a terminal, a line every 5 % otherwise. O(1) per step.
+#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "step_totals.hpp"
 #include "taut/io/compact_plan.hpp"
 #include "taut/runtime/runner.hpp"
 
@@ -20,6 +23,9 @@ class RunReport : public RunObserver {
 
   void on_window(const ExecutedWindow& w) override;
   void on_step(const StepRecord& r) override;
+  // Ends a progress bar left mid-line (a run stopped early), so that what
+  // follows starts on its own line.
+  void end_progress();
 
   // Summary numbers (plan-file stats: numbers only) and the printed summary.
   Stats summary(const RunStats& s, std::size_t agents) const;
@@ -35,8 +41,10 @@ class RunReport : public RunObserver {
   bool quiet_ = false, tty_ = false;
   std::vector<float> step_ms_, step_cpu_ms_;
   std::vector<std::int32_t> step_tasks_;
-  std::int64_t finished_ = 0;
+  StepTotals totals_;
   std::int64_t last_line_ = -1;
+  bool bar_open_ = false;  // a bar is drawn and its line not ended
+  std::chrono::steady_clock::time_point start_;
 };
 
 }  // namespace taut::cli

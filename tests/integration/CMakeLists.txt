@@ -66,3 +66,8 @@ endif()
 taut_add_test(integration_bench_test SOURCES bench_cli_test.cpp
               LIBRARIES nlohmann_json::nlohmann_json taut_test_support)
 add_dependencies(integration_bench_test taut_cli)
+
+# taut run's report (apps/run_report.cpp) on its own: totals and summary lines.
+taut_add_test(integration_run_report_test SOURCES run_report_test.cpp ${PROJECT_SOURCE_DIR}/apps/run_report.cpp
+              ${PROJECT_SOURCE_DIR}/apps/progress.cpp LIBRARIES nlohmann_json::nlohmann_json)
+target_include_directories(integration_run_report_test PRIVATE ${PROJECT_SOURCE_DIR}/apps)

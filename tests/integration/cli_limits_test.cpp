@@ -172,4 +172,67 @@ TEST_F(Cli, AnInvalidPlanSaysSoOnStderrInOneLine) {
   EXPECT_NE(v.output.find("collision: agents 0 and 1"), std::string::npos) << v.output;
 }
 
+// Every value that sizes an allocation has a bound: past it a flag is a usage
+// error (33) naming the flag, never a bad_alloc reported as a plugin error
+// or a run that silently serves no task.
+TEST_F(Cli, RunFlagsThatSizeAllocationsAreBounded) {
+  const std::string run = "run --map tests/fixtures/run/rooms-14x6.map --agents 2 --tasks random --steps 5 -q --out " +
+                          tmp("out.json");
+  for (const char* rate : {"1e10", "inf", "1e300", "1e999", "nan", "10000.5"})
+    expect_clean_failure(taut(run + " --rate " + rate), 33, "--rate", tmp("out.json"));
+  expect_clean_failure(taut(run + " --errands 100000000"), 33, "--errands 100000000: must be in [1, 1000]",
+                       tmp("out.json"));
+  const std::string no_steps = "run --map tests/fixtures/run/rooms-14x6.map --agents 2 --tasks random -q --out " +
+                               tmp("out.json") + " --steps ";
+  expect_clean_failure(taut(no_steps + "1e10"), 33, "--steps", tmp("out.json"));  // not an integer
+  for (const char* steps : {"10000000000", "9223372036854775807"})
+    expect_clean_failure(taut(no_steps + steps), 33, "--steps must be in [1, 100000000]", tmp("out.json"));
+  // At the bounds the run goes.
+  const std::string short_run = "run --map tests/fixtures/run/rooms-14x6.map --agents 2 --tasks random --steps 2 -q";
+  const CliRun most_tasks = taut(short_run + " --rate 10000 --errands 1");
+  EXPECT_EQ(most_tasks.code, 0) << most_tasks.output;
+  const CliRun most_errands = taut(short_run + " --rate 1 --errands 1000");
+  EXPECT_EQ(most_errands.code, 0) << most_errands.output;
+}
+
+// The same bounds on the config's keys: a config error (31) at file:line:col.
+TEST_F(Cli, LifelongConfigKeysThatSizeAllocationsAreBounded) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"[runner]\nwindow = 1000000000\n", ":2:1: runner.window: must be in [1, 10000]"},
+      {"[runner]\nwindow = 4294967297\n", ":2:1: runner.window: must be in [1, 10000]"},  // not narrowed to 1
+      {"[runner]\nwindow = 20000\nreplan_every = 15000\n", ":2:1: runner.window"},
+      {"[runner]\nsteps = 10000000000\n", ":2:1: runner.steps: must be in [1, 100000000]"},
+      {"[runner]\ntable_cache_mb = inf\n", ":2:1: runner.table_cache_mb"},
+      {"[runner]\nconnectivity = 4294967304\n", ":2:1: runner.connectivity: must be 4 or 8"},
+      {"[tasks]\ntype = \"random\"\nerrands = 100000000\n", ":3:1: tasks.errands: must be in [1, 1000]"},
+      {"[tasks]\ntype = \"random\"\npool = 1000000000\n", ":3:1: tasks.pool: must be in [0, 1000000]"},
+      {"[tasks]\ntype = \"random\"\nrate = 1e10\n", ":3:1: tasks.rate: must be in [0, 10000]"},
+      {"[tasks]\ntype = \"random\"\nrate = inf\n", ":3:1: tasks.rate"},
+      {"[tasks]\ntype = \"random\"\nrate = nan\n", ":3:1: tasks.rate"}};
+  int k = 0;
+  for (const auto& [table, where] : cases) {
+    const bool has_tasks = table.find("[tasks]") != std::string::npos;
+    const std::string cfg = write("c" + std::to_string(k++) + ".toml",
+                                  table + (has_tasks ? "" : "[tasks]\ntype = \"random\"\n") +
+                                      "[pipeline]\nstages = [\"generator\"]\n[generator]\ntype = \"pibt8\"\n");
+    expect_clean_failure(taut("run --config " + cfg + " --map tests/fixtures/run/rooms-14x6.map --agents 2 "
+                              "--steps 5 -q --out " + tmp("out.json")),
+                         31, cfg + where, tmp("out.json"));
+  }
+}
+
+// --seed -1 is not the largest seed, on every subcommand that takes seeds.
+TEST_F(Cli, ANegativeSeedIsAUsageErrorOnEverySubcommand) {
+  const std::string out = tmp("out.json");
+  expect_clean_failure(taut("run --map tests/fixtures/run/rooms-14x6.map --agents 2 --tasks random --steps 5 -q "
+                            "--seed -1 --out " + out),
+                       33, "--seed", out);
+  expect_clean_failure(taut("bench --map " + kFix + "wall-6x4.map --scen " + kFix +
+                            "wall-6x4.scen --agents 1 --seeds 0,-1 --dry-run --out " + out),
+                       33, "--seeds", out);
+  const CliRun dry = taut("bench --map " + kFix + "wall-6x4.map --scen " + kFix +
+                          "wall-6x4.scen --agents 1 --seeds 0,3 --dry-run --out " + out);
+  EXPECT_EQ(dry.code, 0) << dry.output;
+}
+
 }  // namespace

@@ -18,7 +18,11 @@ TEST_F(Cli, HelpOnEverySubcommand) {
       {"validate", {"--map", "--config", "--show", "--plugin-path"}},
       {"plugins", {"--plugin-path"}},
       {"slice", {"--octomap", "--z-min", "--z-max", "--resolution", "--unknown", "--inflate",
-                 "--min-occupied", "--min-x", "--max-x", "--min-y", "--max-y", "--plugin-path", "--out"}}};
+                 "--min-occupied", "--min-x", "--max-x", "--min-y", "--max-y", "--plugin-path", "--out"}},
+      {"run", {"--plugin-path"}},
+      {"render", {"--plugin-path"}},
+      {"bench", {"--plugin-path"}},
+      {"report", {"--plugin-path"}}};
   for (const auto& [sub, flags] : expected) {
     const CliRun r = taut(sub + " --help");
     EXPECT_EQ(r.code, 0) << sub << ": " << r.output;
@@ -168,6 +172,96 @@ TEST_F(Cli, AFailedRunKeepsAnExistingOutputFileIntact) {
   std::ifstream in(out);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text, "previous content");
+}
+
+// --plugin-path means the same on every subcommand: a folder that does not
+// exist is a usage error naming it, whatever else the command line says.
+TEST_F(Cli, AMissingPluginFolderIsAUsageErrorOnEverySubcommand) {
+  const std::string plan = tmp("plan.json");
+  ASSERT_EQ(taut("plan --map " + kFix + "wall-6x4.map --random 2 --config configs/raw.toml -q --out " + plan).code, 0);
+  const std::string csv = write("results.csv", "map,scenario\n");
+  const std::string map = kFix + "wall-6x4.map";
+  const std::string out = tmp("out.file");
+  const std::vector<std::string> commands = {
+      "plan --map " + map + " --random 2 --out " + out,
+      "validate " + plan + " --map " + map,
+      "run --map tests/fixtures/run/rooms-14x6.map --agents 2 --tasks random --steps 3 -q --out " + out,
+      "render " + plan + " --map " + map + " --out " + tmp("out.svg"),
+      "bench --map " + map + " --scen " + kFix + "wall-6x4.scen --agents 1 --dry-run --out " + out,
+      "report " + csv + " --no-plots --out " + tmp("report"),
+      "plugins"};
+  for (const std::string& c : commands) {
+    const CliRun r = taut(c + " --plugin-path " + tmp("nowhere"));
+    expect_clean_failure(r, 33, "--plugin-path " + tmp("nowhere") + ": no such folder", out);
+    EXPECT_FALSE(fs::exists(tmp("out.svg"))) << c;
+  }
+}
+
+// A misspelt flag gets the nearest flag of its subcommand.
+TEST_F(Cli, AMisspeltFlagGetsASuggestion) {
+  const CliRun plan = taut("plan --map " + kFix + "wall-6x4.map --random 2 --confg configs/raw.toml");
+  EXPECT_EQ(plan.code, 33);
+  EXPECT_NE(plan.output.find("unknown option --confg; did you mean --config?"), std::string::npos) << plan.output;
+  const CliRun run = taut("run --map tests/fixtures/run/rooms-14x6.map --agents 2 --tasks random --rat 2");
+  EXPECT_EQ(run.code, 33);
+  EXPECT_NE(run.output.find("did you mean --rate?"), std::string::npos) << run.output;
+  const CliRun far = taut("plan --map " + kFix + "wall-6x4.map --random 2 --zzzzzzzz 1");
+  EXPECT_EQ(far.code, 33);
+  EXPECT_NE(far.output.find("unknown option --zzzzzzzz"), std::string::npos) << far.output;
+  EXPECT_EQ(far.output.find("did you mean"), std::string::npos) << far.output;
+}
+
+// --config takes a bundled config's name, as bench does.
+TEST_F(Cli, PlanTakesABundledConfigName) {
+  const std::string out = tmp("plan.json");
+  const CliRun r = taut("plan --map " + kFix + "wall-6x4.map --random 2 --config raw -q --out " + out);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out));
+  expect_clean_failure(taut("plan --map " + kFix + "wall-6x4.map --random 2 --config no_such_config --out " + out + "2"),
+                       31, "no_such_config", out + "2");
+}
+
+// A lifelong config is for taut run: plan says so, not how to fix its stages.
+TEST_F(Cli, PlanRefusesALifelongConfigAndNamesTautRun) {
+  const std::string out = tmp("plan.json");
+  const std::string cfg = write("mine.toml", "[runner]\nwindow = 5\n[tasks]\ntype = \"random\"\n[assigner]\n"
+                                             "type = \"greedy\"\n[pipeline]\nstages = [\"generator\"]\n"
+                                             "[generator]\ntype = \"pibt8\"\n");
+  const CliRun r = taut("plan --map " + kFix + "wall-6x4.map --random 2 --config " + cfg + " --out " + out);
+  expect_clean_failure(r, 33, cfg + " is a lifelong config", out);
+  EXPECT_NE(r.output.find("taut run --config " + cfg), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("[assigner] is not a stage"), std::string::npos) << r.output;
+}
+
+// --map beside a graph stage that reads its own file would be ignored: refused.
+TEST_F(Cli, MapBesideAGraphStageWithItsOwnFileIsRefused) {
+  if (!fs::exists(std::string(TAUT_PLUGIN_DIR) + "/taut_octomap_slice.so")) GTEST_SKIP() << "no OctoMap plugin";
+  const std::string out = tmp("plan.json");
+  const std::string cfg = write("slice.toml", "[pipeline]\nstages = [\"graph\", \"generator\"]\n[graph]\n"
+                                              "type = \"octomap_slice\"\nfile = \"nowhere.bt\"\n"
+                                              "[generator]\ntype = \"pibt8\"\n");
+  const CliRun r = taut("plan --map " + kFix + "wall-6x4.map --random 2 --config " + cfg + " --out " + out);
+  expect_clean_failure(r, 33, "--map " + kFix + "wall-6x4.map: the graph stage 'graph' reads its own file (" + cfg +
+                                  ":5:8: graph.file)",
+                       out);
+  // Without the map flag the stage reads its file (which is missing here: an input error).
+  const CliRun alone = taut("plan --random 2 --config " + cfg + " --out " + out);
+  EXPECT_EQ(alone.code, 30) << alone.output;
+}
+
+// An invalid plan's message says how to keep it.
+TEST_F(Cli, AnInvalidPlanHintsAtKeepInvalid) {
+  const std::string out = tmp("plan.json");
+  const std::string cfg = write("collide.toml", "[pipeline]\nstages = [\"generator\", \"resolver\"]\nplugin_path = [\"" +
+                                                    kMocks + "\"]\n[generator]\ntype = \"pibt8\"\n[resolver]\n"
+                                                    "type = \"mock_colliding_resolver\"\n");
+  const std::string args = "plan --map maps/random-32-32-20.map --random 8 --config " + cfg + " --out " + out;
+  const CliRun r = taut(args);
+  expect_clean_failure(r, 11, "--keep-invalid", out);
+  const CliRun kept = taut(args + " --keep-invalid");
+  EXPECT_EQ(kept.code, 11);
+  EXPECT_EQ(kept.output.find("--keep-invalid"), std::string::npos) << kept.output;
+  EXPECT_TRUE(fs::exists(out));
 }
 
 }  // namespace

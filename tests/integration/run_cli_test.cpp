@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <pty.h>
+#include <poll.h>
 #include <string>
 #include "common/cli_run.hpp"
 
@@ -176,7 +178,7 @@ TEST_F(RunCli, EmptyTaskFile) {
 }
 
 TEST_F(RunCli, NegativeRate) {
-  expect_clean_failure(taut("run --map " + kMap + " --agents 2 --tasks random --rate -1" + outputs()), 30,
+  expect_clean_failure(taut("run --map " + kMap + " --agents 2 --tasks random --rate -1" + outputs()), 33,
                        "--rate -1");
   const std::string cfg = write("neg.toml", "[tasks]\ntype = \"random\"\nrate = -2.0\n"
                                             "[pipeline]\nstages = [\"generator\"]\n[generator]\ntype = \"pibt8\"\n");
@@ -196,6 +198,121 @@ TEST_F(RunCli, ReplanEveryLongerThanWindow) {
                                             "[pipeline]\nstages = [\"generator\"]\n[generator]\ntype = \"pibt8\"\n");
   expect_clean_failure(taut("run --config " + cfg + " --map " + kMap + " --agents 2 --tasks random" + outputs()), 31,
                        "bad.toml:3:");
+}
+
+// The flags blame themselves: --rate on a LoRR problem is refused naming the
+// flag, not as an unknown key the command line wrote into the config.
+TEST_F(RunCli, RateOnALorrProblemBlamesTheFlag) {
+  const std::string p = problem("2\n0\n1\n", "2\n5\n7\n");
+  const CliRun r = taut("run --problem " + p + " --rate 5" + outputs());
+  expect_clean_failure(r, 33, "--rate is for random tasks (--tasks random)");
+  EXPECT_EQ(r.output.find("unknown key"), std::string::npos) << r.output;
+  expect_clean_failure(taut("run --problem " + p + " --errands 3" + outputs()), 33, "--errands");
+  EXPECT_EQ(taut("run --problem " + p + " --steps 5 -q").code, 0);
+}
+
+// A custom task source gets no keys it does not read: the flags for the
+// built-in random source are refused naming the flag and the source.
+TEST_F(RunCli, RandomTaskFlagsAreRefusedForACustomSource) {
+  const std::string cfg = write("custom.toml", "[tasks]\ntype = \"mock_good_source\"\n[pipeline]\n"
+                                               "stages = [\"generator\"]\n[generator]\ntype = \"pibt8\"\n");
+  const std::string base = "run --config " + cfg + " --map " + kMap + " --agents 2 --steps 5 --plugin-path " +
+                           std::string(TAUT_MOCK_PLUGIN_DIR);
+  for (const char* flag : {" --rate 2", " --errands 2"}) {
+    const CliRun r = taut(base + flag + outputs());
+    expect_clean_failure(r, 33, std::string(flag).substr(1, std::string(flag).find(' ', 1) - 1) +
+                                    " is for random tasks (--tasks random); the task source \"mock_good_source\"");
+  }
+  EXPECT_EQ(taut(base + " -q").code, 0);
+}
+
+// The random source takes --rate and --errands from its context, the
+// config's keys otherwise: a config with rate and errands runs, and the flags win.
+TEST_F(RunCli, RateAndErrandsReachTheRandomSource) {
+  const std::string cfg = write("r.toml", "[tasks]\ntype = \"random\"\nrate = 0.0\npool = 0\nerrands = 1\n"
+                                          "[pipeline]\nstages = [\"generator\"]\n[generator]\ntype = \"pibt8\"\n");
+  // rate 0 and pool 0 in the file would serve nothing: refused...
+  expect_clean_failure(taut("run --config " + cfg + " --map " + kMap + " --agents 2" + outputs()), 31, "r.toml:3:1");
+  const std::string ok = write("ok.toml", "[tasks]\ntype = \"random\"\nrate = 0.1\nerrands = 1\n"
+                                          "[pipeline]\nstages = [\"generator\"]\n[generator]\ntype = \"pibt8\"\n");
+  const std::string base = "run --config " + ok + " --map " + kMap + " --agents 2 --steps 40 --out " + tmp("x.json");
+  const CliRun slow = taut(base);
+  const CliRun fast = taut(base + " --rate 3 --errands 2");
+  ASSERT_EQ(slow.code, 0) << slow.output;
+  ASSERT_EQ(fast.code, 0) << fast.output;
+  auto finished = [](const std::string& text) {
+    const std::size_t at = text.find("tasks finished ");
+    return at == std::string::npos ? -1 : std::stoi(text.substr(at + 15));
+  };
+  EXPECT_GT(finished(fast.output), finished(slow.output)) << slow.output << fast.output;
+}
+
+TEST_F(RunCli, AConfigFolderIsRefusedAsAFolder) {
+  expect_clean_failure(taut("run --config " + dir_.string() + " --map " + kMap + " --agents 2" + outputs()), 31,
+                       dir_.string() + ": is a directory");
+  expect_clean_failure(taut("run --config " + dir_.string() + outputs()), 31, dir_.string() + ": is a directory");
+}
+
+TEST_F(RunCli, AProblemKeyThatIsNotAStringIsAConfigError) {
+  const std::string cfg = write("p5.toml", "[runner]\nproblem = 5\n[tasks]\ntype = \"random\"\n[pipeline]\n"
+                                           "stages = [\"generator\"]\n[generator]\ntype = \"pibt8\"\n");
+  expect_clean_failure(taut("run --config " + cfg + outputs()), 31, "p5.toml:2:11: runner.problem: must be a string");
+}
+
+TEST_F(RunCli, ARunShorterThan500StepsPrintsNoLast500Line) {
+  const CliRun r = taut("run --map " + kMap + " --agents 2 --tasks random --rate 1 --steps 30");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("tasks finished"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("last 500"), std::string::npos) << r.output;
+}
+
+// A starved stream says so: few tasks, many agents idle with none waiting.
+TEST_F(RunCli, TheSummarySaysWhenTasksWereTheLimit) {
+  const std::string base = "run --map " + kMap + " --agents 4 --tasks random --steps 60";
+  const CliRun starved = taut(base + " --rate 0.05");
+  ASSERT_EQ(starved.code, 0) << starved.output;
+  EXPECT_NE(starved.output.find("tasks were the limit: "), std::string::npos) << starved.output;
+  EXPECT_NE(starved.output.find("% of agent-steps idle with no task waiting"), std::string::npos) << starved.output;
+  const CliRun busy = taut(base + " --rate 20");
+  ASSERT_EQ(busy.code, 0) << busy.output;
+  EXPECT_EQ(busy.output.find("tasks were the limit"), std::string::npos) << busy.output;
+}
+
+// On a terminal: the progress bar has an ETA, and after Ctrl-C the summary
+// starts on its own line, not after the bar.
+TEST_F(RunCli, OnATerminalTheBarHasAnEtaAndTheSummaryAfterCtrlCStartsOnItsOwnLine) {
+  int master = -1;
+  const pid_t pid = forkpty(&master, nullptr, nullptr, nullptr);
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl(TAUT_CLI, TAUT_CLI, "run", "--map", "maps/warehouse-20-40-10-2-1.map", "--agents", "60", "--tasks",
+          "random", "--rate", "2", "--steps", "1000000", (char*)nullptr);
+    _exit(127);
+  }
+  std::string text;
+  auto read_some = [&](int ms) {
+    pollfd p{master, POLLIN, 0};
+    if (poll(&p, 1, ms) <= 0) return false;
+    char buf[4096];
+    const ssize_t n = read(master, buf, sizeof buf);
+    if (n <= 0) return false;
+    text.append(buf, std::size_t(n));
+    return true;
+  };
+  for (int i = 0; i < 600 && text.find("ETA") == std::string::npos; ++i) read_some(100);
+  ASSERT_NE(text.find("ETA"), std::string::npos) << text;
+  kill(pid, SIGINT);
+  while (read_some(5000)) {
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  close(master);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 21) << text;
+  const std::size_t summary = text.find("run: ");
+  ASSERT_NE(summary, std::string::npos) << text;
+  ASSERT_GT(summary, 0u);
+  EXPECT_EQ(text[summary - 1], '\n') << text;  // the terminal shows "\r\n" for "\n"
 }
 
 }  // namespace

@@ -15,12 +15,20 @@ namespace {
 
 const std::vector<std::string> kTables = {"runner", "tasks", "assigner"};
 
+// An integer key in [lo, hi], checked on its full 64-bit value before it is narrowed.
+int bounded_int(const Params& p, const char* key, int fallback, std::int64_t lo, std::int64_t hi,
+                const std::string& unit) {
+  const std::int64_t v = p.get_int(key, fallback);
+  if (v < lo || v > hi)
+    p.fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (" + unit + ")");
+  return int(v);
+}
+
 RunnerOptions read_runner(const Params& p, std::int64_t& steps) {
+  using L = LifelongLimits;
   RunnerOptions o;
-  o.window = int(p.get_int("window", o.window));
-  if (o.window < 1) p.fail("window", "must be >= 1 (steps)");
-  o.replan_every = int(p.get_int("replan_every", o.replan_every));
-  if (o.replan_every < 1) p.fail("replan_every", "must be >= 1 (steps)");
+  o.window = bounded_int(p, "window", o.window, 1, L::kMaxWindow, "steps");
+  o.replan_every = bounded_int(p, "replan_every", o.replan_every, 1, L::kMaxWindow, "steps");
   if (o.replan_every > o.window)
     p.fail("replan_every", "must not exceed window (" + std::to_string(o.window) + ")");
   const std::string early = p.get_string("replan_early", "goal");
@@ -29,20 +37,20 @@ RunnerOptions read_runner(const Params& p, std::int64_t& steps) {
   else if (early == "goal") o.replan_early = ReplanEarly::Goal;
   else p.fail("replan_early", "must be \"off\", \"assign\" or \"goal\"");
   o.park_idle = p.get_bool("park_idle", o.park_idle);
-  o.stall_steps = int(p.get_int("stall_steps", o.stall_steps));
-  if (o.stall_steps < 1) p.fail("stall_steps", "must be >= 1");
-  o.escape_steps = int(p.get_int("escape_steps", o.escape_steps));
-  if (o.escape_steps < 0) p.fail("escape_steps", "must be >= 0 (0: off)");
-  o.escape_for = int(p.get_int("escape_for", o.escape_for));
-  if (o.escape_for < 1) p.fail("escape_for", "must be >= 1");
+  o.stall_steps = bounded_int(p, "stall_steps", o.stall_steps, 1, L::kMaxSteps, "steps");
+  o.escape_steps = bounded_int(p, "escape_steps", o.escape_steps, 0, L::kMaxSteps, "steps; 0: off");
+  o.escape_for = bounded_int(p, "escape_for", o.escape_for, 1, L::kMaxWindow, "steps");
   o.escape_detour = p.get_bool("escape_detour", o.escape_detour);
-  o.connectivity = int(p.get_int("connectivity", o.connectivity));
-  if (o.connectivity != 4 && o.connectivity != 8) p.fail("connectivity", "must be 4 or 8");
+  const std::int64_t connectivity = p.get_int("connectivity", o.connectivity);
+  if (connectivity != 4 && connectivity != 8) p.fail("connectivity", "must be 4 or 8");
+  o.connectivity = int(connectivity);
   o.table_cache_mb = p.get_double("table_cache_mb", o.table_cache_mb);
-  if (!(o.table_cache_mb > 0.0)) p.fail("table_cache_mb", "must be > 0");
+  if (!(o.table_cache_mb > 0.0 && o.table_cache_mb <= L::kMaxTableCacheMb))
+    p.fail("table_cache_mb", "must be in (0, " + std::to_string(std::int64_t(L::kMaxTableCacheMb)) + "] (MB)");
   (void)p.get_string("problem", "");  // read by lifelong_default_problem()
   steps = p.get_int("steps", steps);
-  if (steps < 1) p.fail("steps", "must be >= 1");
+  if (steps < 1 || steps > L::kMaxSteps)
+    p.fail("steps", "must be in [1, " + std::to_string(L::kMaxSteps) + "]");
   for (const std::string& key : p.unread_keys()) p.fail(key, "unknown key in [runner]");
   return o;
 }
@@ -65,30 +73,45 @@ std::shared_ptr<Interface> make_plugin(const Params& p, const std::string& id, R
   return plugin;
 }
 
+// The config's text; a folder or a missing file is a ConfigError naming it.
+std::string read_config(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw Error(Code::ConfigError, path + ": is a directory, not a lifelong config");
+  if (!std::filesystem::exists(path, ec)) throw Error(Code::ConfigError, path + ": no such file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(Code::ConfigError, path + ": cannot open");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 }  // namespace
 
 std::string lifelong_default_problem(const std::string& path) {
+  const std::string text = read_config(path);
   toml::table doc;
   try {
-    doc = toml::parse_file(path);
+    doc = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw Error(Code::ConfigError, toml_position(e.source(), path) + ": " + std::string(e.description()));
   }
-  const auto problem = doc["runner"]["problem"].value<std::string>();
-  if (!problem || problem->empty()) return {};
+  const toml::node* node = doc["runner"]["problem"].node();
+  if (!node) return {};
+  const auto problem = node->value_exact<std::string>();
+  if (!problem)
+    throw Error(Code::ConfigError, toml_position(node->source(), path) +
+                                       ": runner.problem: must be a string (a LoRR problem JSON)");
+  if (problem->empty()) return {};
   const std::filesystem::path p(*problem);
   return p.is_absolute() ? *problem : (std::filesystem::path(path).parent_path() / p).lexically_normal().string();
 }
 
 LifelongConfig load_lifelong_config(const std::string& path, Registry& registry,
                                     const std::vector<ConfigOverride>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(Code::ConfigError, path + ": cannot open");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = read_config(path);
   // The stages first: this also scans the plugin folders.
-  LifelongConfig c{path, {}, 1000, Pipeline::from_string(text, path, registry, kTables), {}, {}};
+  LifelongConfig c{path, {}, 1000, Pipeline::from_string(text, path, registry, kTables), {}, {}, {}};
   auto doc = std::make_shared<toml::table>(toml::parse(text, path));  // parsed fine above
   for (const ConfigOverride& o : overrides) {
     if (!(*doc)[o.table].as_table()) doc->insert_or_assign(o.table, toml::table{});
@@ -105,6 +128,7 @@ LifelongConfig load_lifelong_config(const std::string& path, Registry& registry,
   if (!(*doc)["tasks"].as_table()->contains("type"))
     throw Error(Code::ConfigError, path + ": [tasks] needs type = \"lorr\", \"random\", \"timed_file\" or a plugin");
   if (!(*doc)["assigner"].as_table()->contains("type")) (*doc)["assigner"].as_table()->insert("type", "greedy");
+  c.source_type = (*doc)["tasks"]["type"].value_or(std::string());
   c.source = make_plugin<TaskSource>(make_params(doc, *(*doc)["tasks"].as_table(), "tasks", path), "tasks", registry);
   c.assigner =
       make_plugin<TaskAssigner>(make_params(doc, *(*doc)["assigner"].as_table(), "assigner", path), "assigner", registry);

@@ -2,12 +2,15 @@
 // numTasksReveal x team size revealed tasks; when k tasks finish, the next k
 // of the file are revealed, in file order. With `repeat` (the LoRR start
 // kit's rule: task i is line i modulo the file's tasks) the file starts over
-// when it runs out; without, the pool shrinks.
+// when it runs out; without, the pool shrinks. A run's overrides (the task
+// file and numTasksReveal of `taut run --problem`) replace `file` and
+// `reveal`; reveal is at most 1000.
 #include <cmath>
 
 #include "task_sources.hpp"
 #include "taut/io/lorr.hpp"
 #include "taut/plugin/task_source.hpp"
+#include "taut/runtime/lifelong_config.hpp"
 
 namespace taut {
 
@@ -16,16 +19,21 @@ namespace {
 class LorrTaskSource : public TaskSource {
  public:
   Status configure(const Params& p) override {
-    file_ = p.get_string("file", "");
-    if (file_.empty()) p.fail("file", "the LoRR task file is required");
+    file_ = p.get_string("file", "");  // required unless the run gives one
     reveal_ = p.get_double("reveal", 1.5);
-    if (!(reveal_ > 0.0)) p.fail("reveal", "must be positive (numTasksReveal)");
+    if (!reveal_ok(reveal_)) p.fail("reveal", reveal_bounds());
     repeat_ = p.get_bool("repeat", true);
     return Status::success();
   }
   Status start(const TaskSourceContext& c) override {
-    tasks_ = read_lorr_tasks(file_, *c.grid);
-    pool_ = std::size_t(std::floor(reveal_ * double(c.agents)));
+    const std::string file = c.overrides.file.value_or(file_);
+    if (file.empty())
+      return Status::error(Code::ConfigError, "tasks.file: the LoRR task file is required");
+    const double reveal = c.overrides.reveal.value_or(reveal_);
+    if (!reveal_ok(reveal))
+      return Status::error(Code::InputError, "numTasksReveal " + std::to_string(reveal) + ": " + reveal_bounds());
+    tasks_ = read_lorr_tasks(file, *c.grid);
+    pool_ = std::size_t(std::floor(reveal * double(c.agents)));
     if (pool_ == 0) pool_ = 1;
     next_ = 0;
     return Status::success();
@@ -38,6 +46,12 @@ class LorrTaskSource : public TaskSource {
   }
 
  private:
+  static bool reveal_ok(double r) { return r > 0.0 && r <= LifelongLimits::kMaxReveal; }  // NaN fails
+  static std::string reveal_bounds() {
+    return "must be in (0, " + std::to_string(std::int64_t(LifelongLimits::kMaxReveal)) +
+           "] (numTasksReveal: revealed tasks per agent)";
+  }
+
   std::string file_;
   double reveal_ = 1.5;
   bool repeat_ = true;

@@ -2,7 +2,9 @@
 // (fractions accumulate) or, with `pool` > 0, enough tasks to keep `pool`
 // unfinished ones. Each task has `errands` errand cells drawn uniformly from
 // the map's `E` and `S` cells, or, if it has none, from the free cells of its
-// largest connected component.
+// largest connected component. Bounds (LifelongLimits): rate <= 10000, pool
+// <= 1000000, errands <= 1000; a run's overrides (taut run --rate, --errands)
+// replace the keys and are held to the same bounds.
 #include <algorithm>
 #include <random>
 
@@ -10,6 +12,7 @@
 #include "task_sources.hpp"
 #include "taut/io/instance.hpp"
 #include "taut/plugin/task_source.hpp"
+#include "taut/runtime/lifelong_config.hpp"
 
 namespace taut {
 
@@ -40,16 +43,32 @@ std::vector<CellId> station_cells(const std::string& path, const Grid& grid) {
 class RandomTaskSource : public TaskSource {
  public:
   Status configure(const Params& p) override {
+    using L = LifelongLimits;
     rate_ = p.get_double("rate", 1.0);
-    if (!(rate_ >= 0.0)) p.fail("rate", "must be >= 0 (tasks per step)");
+    if (const std::string e = rate_error(rate_); !e.empty()) p.fail("rate", e);
     pool_ = p.get_int("pool", 0);
-    if (pool_ < 0) p.fail("pool", "must be >= 0 (0: use rate)");
+    if (pool_ < 0 || pool_ > L::kMaxPool)
+      p.fail("pool", "must be in [0, " + std::to_string(L::kMaxPool) + "] (open tasks; 0: use rate)");
     errands_ = p.get_int("errands", 2);
-    if (errands_ < 1) p.fail("errands", "must be >= 1 (errands per task)");
+    if (const std::string e = errands_error(errands_); !e.empty()) p.fail("errands", e);
     if (rate_ == 0.0 && pool_ == 0) p.fail("rate", "rate and pool are both 0: no task would come");
     return Status::success();
   }
   Status start(const TaskSourceContext& c) override {
+    const TaskSourceOverrides& o = c.overrides;
+    if (o.rate) {
+      if (const std::string e = rate_error(*o.rate); !e.empty())
+        return Status::error(Code::UsageError, "rate " + std::to_string(*o.rate) + ": " + e);
+      rate_ = *o.rate;
+      if (rate_ == 0.0 && pool_ == 0)
+        return Status::error(Code::UsageError, "rate 0 without a pool: no task would come");
+    }
+    if (o.errands) {
+      if (const std::string e = errands_error(*o.errands); !e.empty())
+        return Status::error(Code::UsageError, "errands " + std::to_string(*o.errands) + ": " + e);
+      errands_ = *o.errands;
+    }
+    owed_ = 0.0;
     rng_.seed(c.seed * 0x9E3779B97F4A7C15ull + 0x7A5C);
     const std::vector<int> comp = connected_components(*c.grid);
     std::vector<std::size_t> size;
@@ -91,6 +110,15 @@ class RandomTaskSource : public TaskSource {
   }
 
  private:
+  static std::string rate_error(double rate) {
+    if (rate >= 0.0 && rate <= LifelongLimits::kMaxRate) return {};  // NaN fails both
+    return "must be in [0, " + std::to_string(std::int64_t(LifelongLimits::kMaxRate)) + "] (tasks per step)";
+  }
+  static std::string errands_error(std::int64_t errands) {
+    if (errands >= 1 && errands <= LifelongLimits::kMaxErrands) return {};
+    return "must be in [1, " + std::to_string(LifelongLimits::kMaxErrands) + "] (errands per task)";
+  }
+
   // Uniform in [0, n) by rejection, the same with every standard library.
   std::size_t below(std::size_t n) {
     const std::uint64_t limit = UINT64_MAX - UINT64_MAX % n;

@@ -1,5 +1,6 @@
 // "timed_file": tasks with release steps from a plain text file
-// (taut/io/timed_tasks.hpp).
+// (taut/io/timed_tasks.hpp). A run's override (taut run --tasks FILE)
+// replaces `file`.
 #include "task_sources.hpp"
 #include "taut/io/timed_tasks.hpp"
 #include "taut/plugin/task_source.hpp"
@@ -11,12 +12,13 @@ namespace {
 class TimedTaskSource : public TaskSource {
  public:
   Status configure(const Params& p) override {
-    file_ = p.get_string("file", "");
-    if (file_.empty()) p.fail("file", "the timed task file is required");
+    file_ = p.get_string("file", "");  // required unless the run gives one
     return Status::success();
   }
   Status start(const TaskSourceContext& c) override {
-    tasks_ = read_timed_tasks(file_, *c.grid);
+    const std::string file = c.overrides.file.value_or(file_);
+    if (file.empty()) return Status::error(Code::ConfigError, "tasks.file: the timed task file is required");
+    tasks_ = read_timed_tasks(file, *c.grid);
     next_ = 0;
     return Status::success();
   }

@@ -4,6 +4,7 @@
 // Load a custom one like any plugin: `[tasks] type = "my_source"` in the
 // lifelong config, TAUT_REGISTER_PLUGIN(MySource, "my_source", "...").
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,11 +15,25 @@
 
 namespace taut {
 
+// Values a run gives the source beside its config keys, which they replace
+// when set (`taut run`: a LoRR problem's task file and numTasksReveal,
+// --tasks FILE, --rate, --errands). A source reads those it knows; `taut run`
+// sets rate and errands only for the built-in "random" source and refuses the
+// flags for any other, so a source never has keys it does not read forced
+// into its table.
+struct TaskSourceOverrides {
+  std::optional<std::string> file;      // "lorr", "timed_file": the task file
+  std::optional<double> reveal;         // "lorr": numTasksReveal
+  std::optional<double> rate;           // "random": tasks per step
+  std::optional<std::int64_t> errands;  // "random": errands per task
+};
+
 struct TaskSourceContext {
   const Grid* grid = nullptr;
   std::string map_path;     // the map file the grid came from, if any
   std::size_t agents = 0;   // team size
   std::uint64_t seed = 0;   // the run's seed
+  TaskSourceOverrides overrides;
 };
 
 class TAUT_API TaskSource : public Plugin {
@@ -26,7 +41,8 @@ class TAUT_API TaskSource : public Plugin {
   static constexpr PluginKind kKind = PluginKind::TaskSource;
   // Called once before the first release(): an instance serves one run
   // (`taut run` calls it; a program driving Runner::run calls it before).
-  // Errors: InputError (file:line).
+  // Errors: InputError (file:line); UsageError for an override out of the
+  // source's bounds (naming the value).
   virtual Status start(const TaskSourceContext& context) = 0;
   // Appends the tasks released at `step` (steps count from 0) to `out`,
   // leaving what `out` already holds. The runner calls release(0) before the
