@@ -15,6 +15,7 @@
 
 #include "commands.hpp"
 #include "config_locator.hpp"
+#include "elapsed_ticker.hpp"
 #include "keep_invalid.hpp"
 #include "map_flag.hpp"
 #include "render/mapf_vis_file.hpp"
@@ -112,6 +113,13 @@ Pipeline load_pipeline(const PlanOptions& o, Registry& registry) {
   return Pipeline::from_file(path, registry);
 }
 
+// "plan (graph, generator, smoother, resolver)": the stages the ticker's line names.
+std::string ticker_title(const Pipeline& pipeline) {
+  std::string stages;
+  for (const std::string& id : pipeline.stage_ids()) stages += (stages.empty() ? "" : ", ") + id;
+  return "plan (" + stages + ")";
+}
+
 // The message of a failed run; an invalid plan says how to keep it.
 std::string failure_message(const PlanOptions& o, const PipelineResult& r) {
   std::string m = r.status.describe();
@@ -147,11 +155,14 @@ int run_plan(const PlanOptions& o) {
   if (!(radius > 0.0 && radius < 0.5))
     return report_error(static_cast<int>(Code::UsageError), "plan: --radius must be in (0, 0.5)");
   const Deadline deadline = pipeline.deadline(interrupt_flag());
+  std::optional<ElapsedTicker> ticker;
+  ticker.emplace(ticker_title(pipeline), pipeline.settings().time_limit, !o.quiet);
   const Grid grid = pipeline.build_graph({o.map}, deadline);
   Query q = o.scen.empty() ? random_query(grid, o.random, radius, o.seed)
                            : query_from_scenario(grid, read_scenario(o.scen), o.agents, radius);
   q.seed = o.seed;
   PipelineResult r = pipeline.run(grid, q, deadline);
+  ticker.reset();  // its line erased before anything else is printed
   // Only a validated plan is written: solved, or the partial plan of a
   // generator that gave up (exit 10). Nothing after Ctrl-C.
   const bool plan_usable = r.validated && !interrupted();

@@ -1,5 +1,9 @@
 // The taut command line end to end: plans, validation, exit codes, and bad
 // input that must give one clear line and leave no output file behind.
+#include <poll.h>
+#include <pty.h>
+#include <signal.h>
+
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -262,6 +266,35 @@ TEST_F(Cli, AnInvalidPlanHintsAtKeepInvalid) {
   EXPECT_EQ(kept.code, 11);
   EXPECT_EQ(kept.output.find("--keep-invalid"), std::string::npos) << kept.output;
   EXPECT_TRUE(fs::exists(out));
+}
+
+// A long plan shows it is working on a terminal: a line with the stages and
+// the elapsed time, redrawn every second (the generator here never returns).
+TEST_F(Cli, ALongPlanShowsElapsedTimeOnATerminal) {
+  const std::string cfg = write("hang.toml", "[pipeline]\nstages = [\"g\"]\nplugin_path = [\"" + kMocks +
+                                                 "\"]\n[g]\ntype = \"mock_throwing\"\nfail_in = \"hang\"\n");
+  const std::string map = kFix + "wall-6x4.map";
+  int master = -1;
+  const pid_t pid = forkpty(&master, nullptr, nullptr, nullptr);
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl(TAUT_CLI, TAUT_CLI, "plan", "--map", map.c_str(), "--random", "2", "--config", cfg.c_str(), (char*)nullptr);
+    _exit(127);
+  }
+  std::string text;
+  for (int i = 0; i < 300 && text.find("2s elapsed") == std::string::npos; ++i) {
+    pollfd p{master, POLLIN, 0};
+    if (poll(&p, 1, 100) <= 0) continue;
+    char buf[1024];
+    const ssize_t n = read(master, buf, sizeof buf);
+    if (n <= 0) break;
+    text.append(buf, std::size_t(n));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  close(master);
+  EXPECT_NE(text.find("\rplan (graph, g): 1s elapsed, time limit 1m00s"), std::string::npos) << text;
+  EXPECT_NE(text.find("\rplan (graph, g): 2s elapsed"), std::string::npos) << text;
 }
 
 }  // namespace
