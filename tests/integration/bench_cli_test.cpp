@@ -147,6 +147,22 @@ TEST_F(Bench, ACrashingOrFailingRunIsOneRowAndTheSweepGoesOn) {
   EXPECT_EQ(by_status["raw:solved"], 2);
 }
 
+// --plugin-path reaches every run: a config naming a plugin only that folder has
+// (without it each run would stop at the unknown type, exit 32).
+TEST_F(Bench, PluginPathReachesEveryRun) {
+  const std::string cfg = dir_.write("line.toml", "[pipeline]\nstages = [\"generator\"]\n[generator]\n"
+                                                  "type = \"mock_line\"\n");
+  const std::string csv = tmp("p.csv");
+  const CliRun r = taut("bench" + kInstance + " --agents 1 --config " + cfg + " --plugin-path " +
+                        std::string(TAUT_MOCK_PLUGIN_DIR) + " --out " + csv);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::vector<Row> rows = read_csv(csv);
+  ASSERT_EQ(rows.size(), 1u) << r.output;
+  // The plugin was found (it walks through walls, so its plan is invalid: 11).
+  EXPECT_EQ(rows[0].at("exit_code"), "11") << rows[0].at("message");
+  EXPECT_EQ(rows[0].at("message").find("unknown plugin type"), std::string::npos) << rows[0].at("message");
+}
+
 TEST_F(Bench, AHangingRunIsKilledAtItsDeadlineAsOneRow) {
   const std::string csv = tmp("h.csv");
   const std::string hang = failing_config("hang", "hang");
