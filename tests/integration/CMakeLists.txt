@@ -76,3 +76,7 @@ add_dependencies(integration_bench_test taut_cli)
 add_test(NAME Docs.NoPathOutsideTheRepository
          COMMAND sh -c "! grep -rnE '[.][.]/shared|/work/' README.md docs configs plugins maps examples --include=*.md --include=*.toml"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# taut run's report (apps/run_report.cpp) on its own: totals and summary lines.
+taut_add_test(integration_run_report_test SOURCES run_report_test.cpp ${PROJECT_SOURCE_DIR}/apps/run_report.cpp
+              ${PROJECT_SOURCE_DIR}/apps/progress.cpp LIBRARIES nlohmann_json::nlohmann_json)
+target_include_directories(integration_run_report_test PRIVATE ${PROJECT_SOURCE_DIR}/apps)
