@@ -2,13 +2,17 @@
 // at a time, one CSV row per run; resumable, shardable, mergeable.
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <sstream>
 
 #include "child_process.hpp"
+#include "path_clash.hpp"
 #include "commands.hpp"
 #include "interrupt.hpp"
 #include "progress.hpp"
@@ -34,6 +38,35 @@ struct BenchOptions {
 };
 
 int usage(const std::string& message) { return report_error(static_cast<int>(Code::UsageError), "bench: " + message); }
+
+std::string seconds_problem(const char* flag, const std::optional<double>& v) {
+  if (!v || (*v > 0.0 && *v <= kMaxRunSeconds)) return {};
+  std::ostringstream os;
+  os << flag << " " << *v << ": expected seconds > 0 and at most " << int(kMaxRunSeconds);
+  return os.str();
+}
+
+// The command line's own mistakes, as one usage message ("" if none).
+std::string usage_problem(const BenchOptions& o) {
+  for (const int n : o.agents)
+    if (n <= 0) return "--agents " + std::to_string(n) + ": agent counts must be positive";
+  if (std::string why = seconds_problem("--time-limit", o.time_limit); !why.empty()) return why;
+  if (std::string why = seconds_problem("--kill-after", o.kill_after); !why.empty()) return why;
+  if (o.jobs && *o.jobs < 1) return "--jobs must be >= 1";
+  std::error_code ec;
+  if (!o.plans_dir.empty() && fs::exists(o.plans_dir, ec) && !fs::is_directory(o.plans_dir, ec))
+    return "--plans " + o.plans_dir + ": not a folder";
+  return {};
+}
+
+// The folder for --plans, made if need be; Error(InputError) if it cannot be written.
+void make_plans_folder(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(Code::InputError, "bench: --plans " + dir + ": cannot make the folder: " + ec.message());
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw Error(Code::InputError, "bench: --plans " + dir + ": cannot write there: " + std::strerror(errno));
+}
 
 Sweep sweep_from(const BenchOptions& o) {
   Sweep s;
@@ -88,6 +121,20 @@ std::string file_name(const RunKey& k) {
   return k.scenario + "_" + std::to_string(k.agents) + "_" + k.config + "_" + std::to_string(k.seed) + ".json";
 }
 
+// Moves a run's plan file into the --plans folder (copied across file
+// systems); a plan that cannot be kept is said once and the sweep goes on.
+void keep_plan(const std::string& plan, const std::string& dir, const RunKey& key) {
+  static bool warned = false;
+  const fs::path to = fs::path(dir) / file_name(key);
+  std::error_code ec;
+  fs::rename(plan, to, ec);
+  if (ec) fs::copy_file(plan, to, fs::copy_options::overwrite_existing, ec);
+  if (ec && !warned) {
+    std::cerr << "taut: bench: cannot keep plans in " << dir << " (" << ec.message() << "); the sweep goes on\n";
+    warned = true;
+  }
+}
+
 int run_merge(const BenchOptions& o) {
   if (o.out.empty()) return usage("--merge needs --out all.csv");
   std::size_t dups = 0;
@@ -99,18 +146,23 @@ int run_merge(const BenchOptions& o) {
 }
 
 int run_bench(const BenchOptions& o) {
+  if (const std::string why = usage_problem(o); !why.empty()) return usage(why);
   if (!o.merge.empty()) return run_merge(o);
   const Sweep sweep = sweep_from(o);
   const int jobs = sweep.jobs.value_or(1);
-  if (jobs < 1) return usage("--jobs must be >= 1");
   std::vector<Run> runs = sweep.runs();
   if (!o.shard.empty()) runs = select_shard(runs, parse_shard(o.shard));
   check_inputs(runs);
+  std::vector<NamedPath> inputs{{"sweep file", o.sweep_file}};
+  for (const Run& r : runs)
+    inputs.insert(inputs.end(), {{"map", r.map_path}, {"scenario", r.scen_path}, {"config", r.config_path}});
+  refuse_path_clashes("bench", {{"--out", o.out}}, inputs);
   if (o.dry_run) {
     for (const Run& r : runs) std::cout << r.key.describe() << '\n';
     return 0;
   }
   if (o.out.empty()) return usage("--out results.csv is required");
+  if (!o.plans_dir.empty()) make_plans_folder(o.plans_dir);
   ResultsFile results(o.out);
   std::vector<Run> todo;
   for (const Run& r : runs)
@@ -118,7 +170,6 @@ int run_bench(const BenchOptions& o) {
   if (todo.size() < runs.size())
     std::cerr << "bench: " << runs.size() - todo.size() << " of " << runs.size() << " runs already in " << o.out
               << ", skipped\n";
-  if (!o.plans_dir.empty()) fs::create_directories(o.plans_dir);
 
   const double limit = sweep.time_limit.value_or(60.0);
   const double kill_after = o.kill_after.value_or(2.0 * limit + 10.0);
@@ -162,12 +213,7 @@ int run_bench(const BenchOptions& o) {
           failed += bad;
           progress.finished(bad, r.key.describe() + ": " + status + " " + row.get("wall_ms") + " ms" +
                                      (row.get("message").empty() ? "" : " (" + row.get("message") + ")"));
-          if (!o.plans_dir.empty() && fs::exists(base + ".json")) {
-            std::error_code ec;
-            fs::rename(base + ".json", fs::path(o.plans_dir) / file_name(r.key), ec);
-            if (ec) fs::copy_file(base + ".json", fs::path(o.plans_dir) / file_name(r.key),
-                                  fs::copy_options::overwrite_existing, ec);
-          }
+          if (!o.plans_dir.empty() && fs::exists(base + ".json")) keep_plan(base + ".json", o.plans_dir, r.key);
         }
         std::error_code ec;
         fs::remove(base + ".json", ec);
@@ -183,7 +229,13 @@ int run_bench(const BenchOptions& o) {
             << " failed (timeout, crash or error)";
   if (cancelled) std::cerr << "; cancelled with " << todo.size() - written << " run(s) left (run the same command to resume)";
   std::cerr << '\n';
-  return cancelled ? static_cast<int>(Code::Cancelled) : 0;
+  if (cancelled) return static_cast<int>(Code::Cancelled);
+  // Nothing came of the sweep: no run ended other than by time-out, crash or error.
+  if (written > 0 && failed == written)
+    return report_error(static_cast<int>(Code::NoSolution),
+                        "bench: every run failed (" + std::to_string(failed) + " of " + std::to_string(written) +
+                            "); see the message column of " + o.out);
+  return 0;
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "keep_invalid.hpp"
 #include "render/mapf_vis_file.hpp"
 #include "interrupt.hpp"
+#include "path_clash.hpp"
 #include "plugin_path_option.hpp"
 #include "taut/io/instance.hpp"
 #include "taut/io/movingai.hpp"
@@ -88,6 +89,7 @@ int run_plan(const PlanOptions& o) {
     return report_error(static_cast<int>(Code::UsageError), "plan: --scen needs --agents N (N > 0)");
   if (o.random < 0)
     return report_error(static_cast<int>(Code::UsageError), "plan: --random needs N > 0");
+  refuse_path_clashes("plan", {{"--out", o.out}}, {{"--map", o.map}, {"--scen", o.scen}, {"--config", o.config}});
   Registry registry;
   add_plugin_paths(registry, o.plugin_paths);
   Pipeline pipeline = Pipeline::from_file(o.config.empty() ? locate_config("default.toml") : o.config,

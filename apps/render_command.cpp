@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "path_clash.hpp"
 #include "render/plan_drawing.hpp"
 #include "render/png_canvas.hpp"
 #include "render/render_input.hpp"
@@ -41,6 +42,8 @@ int run_render(const RenderOptions& o) {
     return report_error(static_cast<int>(Code::UsageError), "render: --from and --to are for .html output");
   if (o.scale && (*o.scale < 1 || *o.scale > 256))
     return report_error(static_cast<int>(Code::UsageError), "render: --scale must be in [1, 256]");
+  refuse_path_clashes("render", {{"--out", o.out}},
+                      {{"plan", o.sources.plan}, {"--map", o.sources.map}, {"--raw", o.sources.raw}});
   const render::RenderInput in = render::load_render_input(o.sources);
   // Pixels per cell: the whole map in about 1600 pixels, 2 to 32 per cell.
   const int longest = std::max(in.grid.width(), in.grid.height());

@@ -5,18 +5,22 @@
 
 #include <fcntl.h>
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "commands.hpp"
 #include "config_locator.hpp"
+#include "path_clash.hpp"
 #include "report_tables.hpp"
 #include "results_csv.hpp"
 #include "taut/core/status.hpp"
-#include "taut/io/plan_file.hpp"
+#include "taut/io/atomic_write.hpp"
 
 namespace taut::cli {
 
@@ -32,55 +36,108 @@ struct ReportOptions {
   std::string smooth;
 };
 
-// Runs python3 on the plot script; returns the image files it wrote (their
-// names relative to `out`), or nothing with a warning on stderr.
+// The plot script's outcome: the image files it wrote and, on failure, its
+// exit code and last line ("error: why").
+struct ScriptRun {
+  int code = 0;  // exit code, or 128 + signal
+  std::vector<std::string> written;
+  std::string error;
+};
+
+ScriptRun run_script(const std::string& python, const std::string& script, const std::string& medians,
+                     const std::string& out) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0)
+    throw Error(Code::InternalError, std::string("report: cannot start the plots: ") + std::strerror(errno));
+  const pid_t pid = ::fork();
+  if (pid == 0) {  // stdout to the pipe; the script's own diagnostics stay out of ours
+    const int null = ::open("/dev/null", O_RDWR);
+    ::dup2(fds[1], 1);
+    if (null >= 0) ::dup2(null, 0), ::dup2(null, 2);
+    ::execlp(python.c_str(), python.c_str(), script.c_str(), medians.c_str(), out.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ::close(fds[1]);
+  std::string text;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) break;
+    text.append(buf, std::size_t(n));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  if (pid < 0 || ::waitpid(pid, &status, 0) < 0)
+    throw Error(Code::InternalError, std::string("report: cannot run the plots: ") + std::strerror(errno));
+  ScriptRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("error: ", 0) == 0) r.error = line.substr(7);
+    else if (fs::path(line).extension() == ".svg") r.written.push_back(fs::path(line).filename().string());
+  }
+  return r;
+}
+
+// Runs python3 on the plot script; returns the SVG files it wrote (names
+// relative to `out`). Without a python3 or matplotlib: a warning, no plots.
+// Throws Error when the script fails otherwise (InputError: it could not write).
 std::vector<std::string> draw_plots(const std::string& medians, const std::string& out) {
   const std::string script = locate_shipped("apps/report/plots.py");
   if (!fs::exists(script)) {
     std::cerr << "taut: report: " << script << " not found, no plots drawn\n";
     return {};
   }
-  const std::string listing = (fs::path(out) / ".plots.txt").string();
   // Debian's interpreter is the one apt's python3-matplotlib serves; TAUT_PYTHON overrides.
   const char* env = std::getenv("TAUT_PYTHON");
   const std::string python = env && *env ? env : ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int fd = ::open(listing.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) ::dup2(fd, 1);
-    ::execlp(python.c_str(), python.c_str(), script.c_str(), medians.c_str(), out.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
+  const ScriptRun r = run_script(python, script, medians, out);
+  switch (r.code) {
+    case 0: return r.written;
+    case 127:
+      std::cerr << "taut: report: cannot run " << python << " (set TAUT_PYTHON to a python3 with matplotlib), "
+                << "no plots drawn\n";
+      return {};
+    case 3:
+      std::cerr << "taut: report: " << r.error << ": apt-get install python3-matplotlib, or set TAUT_PYTHON; "
+                << "no plots drawn\n";
+      return {};
+    case 4: throw Error(Code::InputError, "report: " + r.error);
+    default:
+      throw Error(Code::InternalError, "report: " + script + " failed (exit " + std::to_string(r.code) + ")" +
+                                           (r.error.empty() ? "" : ": " + r.error));
   }
-  int status = 0;
-  if (pid < 0 || ::waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::cerr << "taut: report: " << script
-              << " failed (python3 with matplotlib is needed: apt-get install python3-matplotlib), no plots drawn\n";
-    return {};
-  }
-  std::vector<std::string> files;
-  std::ifstream in(listing);
-  for (std::string line; std::getline(in, line);)
-    if (fs::path(line).extension() == ".svg") files.push_back(fs::path(line).filename().string());
+}
+
+// The output folder, made if need be: a file there is a usage error, a
+// folder that cannot be made or written an input error.
+void make_out_folder(const std::string& out) {
   std::error_code ec;
-  fs::remove(listing, ec);
-  return files;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+    throw Error(Code::UsageError, "report: --out " + out + " is a file; give a folder");
+  fs::create_directories(out, ec);
+  if (ec) throw Error(Code::InputError, "report: --out " + out + ": cannot make the folder: " + ec.message());
+  if (::access(out.c_str(), W_OK) != 0)
+    throw Error(Code::InputError, "report: --out " + out + ": cannot write there: " + std::strerror(errno));
 }
 
 int run_report(ReportOptions o) {
-  std::vector<ResultRow> rows;
+  const std::string medians = (fs::path(o.out) / "medians.csv").string();
+  const std::string md = (fs::path(o.out) / "README.md").string();
+  std::vector<NamedPath> inputs;
+  for (const std::string& in : o.inputs) inputs.push_back({"results", in});
+  refuse_path_clashes("report", {{"--out (its medians.csv)", medians}, {"--out (its README.md)", md}}, inputs);
   std::size_t duplicates = 0;
-  rows = merge_results(o.inputs, duplicates);
+  std::vector<ResultRow> rows = merge_results(o.inputs, duplicates);
   if (rows.empty())
     return report_error(static_cast<int>(Code::InputError), o.inputs.front() + ": no result rows");
   if (!o.smooth.empty()) o.roles.smooth = {o.smooth};
-  fs::create_directories(o.out);
+  make_out_folder(o.out);
   const ReportData data(std::move(rows));
-  const std::string medians = (fs::path(o.out) / "medians.csv").string();
   write_file_atomically(medians, medians_csv(data));
   const std::vector<std::string> plots = o.no_plots ? std::vector<std::string>{} : draw_plots(medians, o.out);
   std::string source;
   for (const std::string& in : o.inputs) source += (source.empty() ? "" : ", ") + fs::path(in).filename().string();
-  const std::string md = (fs::path(o.out) / "README.md").string();
   write_file_atomically(md, report_markdown(data, o.roles, source, plots));
   std::cerr << "report: " << md << ", " << medians << (plots.empty() ? "" : ", plots") << '\n';
   return 0;

@@ -51,11 +51,19 @@ std::string format_percent(double v) { return fmt("%.1f", v) + " %"; }
 std::string format_count(double v) { return v == std::floor(v) ? fmt("%.0f", v) : fmt("%.1f", v); }
 std::string format_mb(double v) { return fmt("%.0f", v) + " MB"; }
 
-std::string table(const ReportData& data, const std::vector<Column>& wanted) {
+// The paper's columns of the configs present, then for every other config in
+// the results one column per `others` template (header prefix, metric) that
+// has a value for it.
+std::string table(const ReportData& data, const std::vector<Column>& wanted, const std::vector<Column>& others) {
   std::vector<Column> cols;
+  std::set<std::string> shown;
   for (const Column& c : wanted)
-    if (data.has_config(c.config)) cols.push_back(c);
-  if (cols.empty()) return "_No runs of the configs this table needs._\n";
+    if (data.has_config(c.config)) cols.push_back(c), shown.insert(c.config);
+  for (const std::string& config : data.configs())
+    if (!shown.count(config))
+      for (const Column& t : others)
+        if (data.has_metric(config, t.metric)) cols.push_back({t.header + " " + config, config, t.metric, t.format});
+  if (cols.empty()) return "_No runs with the numbers this table shows._\n";
   std::string out = "| map | agents |";
   for (const Column& c : cols) out += " " + c.header + " |";
   out += "\n| --- | ---: |";
@@ -104,6 +112,27 @@ std::string status_table(const ReportData& data) {
     out += " " + std::to_string(total) + " |\n";
   }
   return out;
+}
+
+// What each config present plays: the paper's parts first, then the others.
+std::string configs_line(const ReportData& data, const ReportRoles& roles, const std::string& smooth) {
+  const std::vector<std::pair<std::string, std::string>> parts{
+      {roles.full, "PiBT-8 + string pulling + SIPP (the paper's pipeline)"},
+      {roles.raw, "PiBT-8 alone"},
+      {smooth, "string pulling without repair"},
+      {roles.pibt4, "the pipeline on 4-connected PiBT"},
+      {roles.naive, "string pulling ignoring critical regions"}};
+  std::string line;
+  std::set<std::string> described;
+  for (const auto& [config, what] : parts)
+    if (data.has_config(config) && described.insert(config).second)
+      line += (line.empty() ? "Configs: `" : "; `") + config + "` " + what;
+  std::string others;
+  for (const std::string& c : data.configs())
+    if (!described.count(c)) others += (others.empty() ? "`" : ", `") + c + "`";
+  if (!others.empty())
+    line += (line.empty() ? "Configs: " : "; other configs (columns after the paper's): ") + others;
+  return line + ".";
 }
 
 }  // namespace
@@ -182,6 +211,18 @@ std::vector<int> ReportData::agents(const std::string& map) const {
   return {out.begin(), out.end()};
 }
 
+std::vector<std::string> ReportData::configs() const {
+  std::set<std::string> out;
+  for (const ResultRow& r : rows_) out.insert(r.get("config"));
+  return {out.begin(), out.end()};
+}
+
+bool ReportData::has_metric(const std::string& config, const std::string& metric) const {
+  return std::any_of(rows_.begin(), rows_.end(), [&](const ResultRow& r) {
+    return r.get("config") == config && wrote_plan(r) && !std::isnan(row_metric(r, metric));
+  });
+}
+
 bool ReportData::has_config(const std::string& config) const {
   return std::any_of(rows_.begin(), rows_.end(), [&](const ResultRow& r) { return r.get("config") == config; });
 }
@@ -201,14 +242,15 @@ std::string report_markdown(const ReportData& data, const ReportRoles& roles, co
      << "(and seeds)** of the runs that wrote a complete plan (solved, or `invalid` for a pipeline without "
      << "repair whose plan collides), followed by **(solved runs / runs)**. `–`: no run of the group wrote a "
      << "plan. Times are the pipeline's stages without validation (`solve_ms`), in seconds.\n\n"
-     << "Configs: `" << full << "` PiBT-8 + string pulling + SIPP (the paper's pipeline); `" << roles.raw
-     << "` PiBT-8 alone; `" << smooth << "` string pulling without repair; `" << roles.pibt4
-     << "` the pipeline on 4-connected PiBT; `" << roles.naive << "` string pulling ignoring critical regions.\n\n";
+     << configs_line(data, roles, smooth) << "\n\n";
   md << "## Runs by status\n\n" << status_table(data) << "\n";
   md << "## Table 1: solve time\n\n"
      << table(data, {{"solve time " + full, full, "solve_s", format_seconds},
                      {"wall time per run " + full, full, "wall_s", format_seconds},
-                     {"peak memory " + full, full, "peak_rss_mb", format_mb}})
+                     {"peak memory " + full, full, "peak_rss_mb", format_mb}},
+              {{"solve time", "", "solve_s", format_seconds},
+               {"wall time per run", "", "wall_s", format_seconds},
+               {"peak memory", "", "peak_rss_mb", format_mb}})
      << "\n";
   md << "## Table 2: arclength\n\n"
      << "Σ over agents of the trajectory's Euclidean length; the lower bound is Σ any-angle shortest paths "
@@ -216,13 +258,18 @@ std::string report_markdown(const ReportData& data, const ReportRoles& roles, co
      << table(data, {{"lower bound", smooth, "lower_bound", format_length},
                      {"arclength " + full, full, "length", format_length},
                      {"arclength " + roles.raw, roles.raw, "length", format_length},
-                     {"length / lower bound " + full, full, "length_over_lower_bound", format_ratio}})
+                     {"length / lower bound " + full, full, "length_over_lower_bound", format_ratio}},
+              {{"arclength", "", "length", format_length},
+               {"length / lower bound", "", "length_over_lower_bound", format_ratio}})
      << "\n";
   md << "## Table 3: time with and without smoothing\n\n"
      << table(data, {{"8-connected PiBT (" + roles.raw + ")", roles.raw, "solve_s", format_seconds},
                      {"PiBT + smoothing + SIPP (" + full + ")", full, "solve_s", format_seconds},
                      {"of which smoothing", full, "smoother_s", format_seconds},
-                     {"of which SIPP", full, "resolver_s", format_seconds}})
+                     {"of which SIPP", full, "resolver_s", format_seconds}},
+              {{"solve time", "", "solve_s", format_seconds},
+               {"of which smoothing", "", "smoother_s", format_seconds},
+               {"of which SIPP", "", "resolver_s", format_seconds}})
      << "\n";
   md << "## Table 4: intersections introduced by smoothing\n\n"
      << "Colliding pairs after smoothing, before any repair (exact, continuous time).\n\n"
@@ -230,13 +277,15 @@ std::string report_markdown(const ReportData& data, const ReportRoles& roles, co
                      {"8-connected PiBT+PS (" + smooth + ")", smooth, "intersections", format_count},
                      {"8-connected, before SIPP (" + full + ")", full, "intersections", format_count},
                      {"ignoring critical regions (" + roles.naive + ")", roles.naive, "intersections",
-                      format_count}})
+                      format_count}},
+              {{"intersections", "", "intersections", format_count}})
      << "\n";
   md << "## Table 5: path length reduction\n\n"
      << "(raw length − final length) / raw length.\n\n"
      << table(data, {{"reduction " + full, full, "reduction_pct", format_percent},
                      {"reduction " + smooth, smooth, "reduction_pct", format_percent},
-                     {"reduction " + roles.naive, roles.naive, "reduction_pct", format_percent}})
+                     {"reduction " + roles.naive, roles.naive, "reduction_pct", format_percent}},
+              {{"reduction", "", "reduction_pct", format_percent}})
      << "\n";
   if (!plots.empty()) {
     md << "## Plots\n\n";

@@ -46,6 +46,9 @@ class ReportData {
   std::vector<std::string> maps() const;
   std::vector<int> agents(const std::string& map) const;
   bool has_config(const std::string& config) const;
+  std::vector<std::string> configs() const;  // every config label, sorted
+  // Some run of `config` that wrote a plan has `metric`.
+  bool has_metric(const std::string& config, const std::string& metric) const;
   const std::vector<ResultRow>& rows() const { return rows_; }
 
  private:

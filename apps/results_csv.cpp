@@ -15,15 +15,66 @@
 
 namespace taut::cli {
 
+namespace fs = std::filesystem;
+
 namespace {
+
+// Writes all of `text` (a short write is retried, so an error has its errno).
+bool write_all(int fd, const std::string& text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = ENOSPC;
+      return false;
+    }
+    done += std::size_t(n);
+  }
+  return true;
+}
+
+// Columns holding a number, and of those the ones that cannot be negative.
+bool numeric_column(const std::string& c) {
+  return c != "map" && c != "scenario" && c != "config" && c != "status" && c != "stage_ms" && c != "message";
+}
+bool signed_column(const std::string& c) { return c == "reduction"; }
+
+// "" if every number of the row is finite (and >= 0 where it must be), else what is wrong.
+std::string number_problem(const ResultRow& row) {
+  const auto bad = [](const std::string& column, const std::string& v, bool may_be_negative) -> std::string {
+    if (v.empty()) return {};
+    char* end = nullptr;
+    const double d = std::strtod(v.c_str(), &end);
+    if (end == v.c_str() || *end != '\0' || !std::isfinite(d) || (d < 0.0 && !may_be_negative))
+      return column + " '" + v + "' is not a finite number" + (may_be_negative ? "" : " >= 0");
+    return {};
+  };
+  for (const auto& [column, v] : row.values)
+    if (numeric_column(column))
+      if (std::string why = bad(column, v, signed_column(column)); !why.empty()) return why;
+  std::istringstream stages(row.get("stage_ms"));
+  for (std::string item; std::getline(stages, item, ';');) {
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos) return "stage_ms '" + row.get("stage_ms") + "' is not stage=ms;...";
+    if (std::string why = bad("stage_ms " + item.substr(0, eq), item.substr(eq + 1), false); !why.empty())
+      return why;
+  }
+  return {};
+}
 
 [[noreturn]] void io_fail(const std::string& path, const std::string& what) {
   throw Error(Code::InputError, path + ": " + what);
 }
 
 std::string read_all(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec) io_fail(path, "cannot open: " + ec.message());
+  if (st.type() == fs::file_type::directory) io_fail(path, "is a folder, not a results CSV");
+  if (st.type() != fs::file_type::regular) io_fail(path, "not a regular file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) io_fail(path, "cannot open");
+  if (!in) io_fail(path, std::string("cannot open: ") + std::strerror(errno));
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -49,6 +100,8 @@ std::vector<ResultRow> rows_from(const std::string& path, const std::string& tex
     } catch (const Error& e) {
       io_fail(path, "record " + std::to_string(i + 1) + ": " + e.what());
     }
+    if (const std::string why = number_problem(row); !why.empty())
+      io_fail(path, "record " + std::to_string(i + 1) + ": " + why);
     rows.push_back(std::move(row));
   }
   return rows;
@@ -156,9 +209,9 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text, std::st
 std::vector<ResultRow> read_results(const std::string& path) { return rows_from(path, read_all(path)); }
 
 ResultsFile::ResultsFile(const std::string& path) : path_(path) {
-  namespace fs = std::filesystem;
   std::error_code ec;
-  const bool existed = fs::exists(path, ec) && fs::file_size(path, ec) > 0;
+  // A device or FIFO (/dev/null) is written, never read back.
+  const bool existed = fs::is_regular_file(path, ec) && fs::file_size(path, ec) > 0 && !ec;
   if (existed) {
     const std::string text = read_all(path);
     std::string partial;
@@ -176,8 +229,7 @@ ResultsFile::ResultsFile(const std::string& path) : path_(path) {
   if (fd_ < 0) io_fail(path, std::string("cannot open for appending: ") + std::strerror(errno));
   if (!existed) {
     const std::string header = csv_line(result_columns()) + '\n';
-    if (::write(fd_, header.data(), header.size()) != static_cast<ssize_t>(header.size()))
-      io_fail(path, std::string("cannot write: ") + std::strerror(errno));
+    if (!write_all(fd_, header)) io_fail(path, std::string("cannot write: ") + std::strerror(errno));
   }
 }
 
@@ -187,8 +239,7 @@ ResultsFile::~ResultsFile() {
 
 void ResultsFile::append(const ResultRow& row) {
   const std::string line = csv_line(row);
-  const ssize_t n = ::write(fd_, line.data(), line.size());
-  if (n != static_cast<ssize_t>(line.size())) io_fail(path_, std::string("cannot append: ") + std::strerror(errno));
+  if (!write_all(fd_, line)) io_fail(path_, std::string("cannot append: ") + std::strerror(errno));
   keys_.insert(row.key());
 }
 

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "config_locator.hpp"
 #include "interrupt.hpp"
+#include "path_clash.hpp"
 #include "run_report.hpp"
 #include "taut/io/compact_plan.hpp"
 #include "taut/io/instance.hpp"
@@ -32,6 +33,9 @@ struct RunOptions {
 };
 
 [[noreturn]] void fail(Code c, const std::string& m) { throw Error(c, m); }
+
+// The longest run: its per-step numbers (a dozen bytes a step) stay in memory.
+constexpr std::int64_t kMaxSteps = 100'000'000;
 
 // `extra` more starts, seeded, on free cells of the largest component not
 // used yet.
@@ -71,12 +75,15 @@ void keep_freed_memory() {
 
 int run_lifelong(const RunOptions& o) {
   keep_freed_memory();
+  const std::atomic<bool>* cancel = interrupt_flag();  // Ctrl-C from here on cancels
   if (!o.problem.empty() && !o.map.empty())
     fail(Code::UsageError, "run: give either --problem P.json or --map M.map, not both");
   // Without --tasks, the config's [tasks] table (a custom source) serves the map.
   if (!o.map.empty() && !o.agents) fail(Code::UsageError, "run: --map needs --agents N");
   if (o.agents && *o.agents <= 0) fail(Code::UsageError, "run: --agents must be positive");
   if (o.steps && *o.steps <= 0) fail(Code::UsageError, "run: --steps must be positive");
+  if (o.steps && *o.steps > kMaxSteps)
+    fail(Code::UsageError, "run: --steps " + std::to_string(*o.steps) + ": at most " + std::to_string(kMaxSteps));
   if (o.rate && !(*o.rate >= 0.0)) fail(Code::InputError, "--rate " + std::to_string(*o.rate) + ": must be >= 0");
   if (o.errands && *o.errands < 1) fail(Code::InputError, "--errands: must be >= 1");
   const std::string config = o.config.empty() ? locate_config("lifelong.toml") : o.config;
@@ -106,6 +113,11 @@ int run_lifelong(const RunOptions& o) {
   if (o.errands) overrides.push_back({"tasks", "errands", std::int64_t(*o.errands)});
   LifelongConfig c = load_lifelong_config(config, registry, overrides);
   const std::string map = lorr ? lorr->map_file : o.map;
+  refuse_path_clashes("run", {{"--out", o.out}, {"--csv", o.csv}},
+                      {{"--problem", problem_path}, {"--map", map}, {"--config", config},
+                       {"the problem's agents file", lorr ? lorr->agent_file : ""},
+                       {"the problem's tasks file", lorr ? lorr->task_file : ""},
+                       {"--tasks", o.tasks == "random" ? "" : o.tasks}});
   const Grid grid = c.pipeline.build_graph({map}, Deadline::never());
 
   std::vector<CellId> starts;
@@ -134,10 +146,14 @@ int run_lifelong(const RunOptions& o) {
   RunReport report(std::move(writer), o.csv, steps, o.quiet);
   Runner runner(c.pipeline, grid, *c.source, *c.assigner, c.runner);
   RunStats stats;
-  const Deadline deadline(Deadline::Clock::time_point::max(), interrupt_flag());
+  const Deadline deadline(Deadline::Clock::time_point::max(), cancel);
   const Status st = runner.run(agents, starts, steps, o.seed, deadline, report, stats);
   const bool stopped = st.code == Code::Cancelled || st.code == Code::Timeout;
   if (!st.ok() && !stopped) fail(st.code, st.describe());
+  // Stopped before its first window: an old output is kept, not replaced by an empty run.
+  if (stopped && report.windows() == 0)
+    return report_error(int(st.code), "run " + std::string(code_name(st.code)) + ": " + st.message +
+                                          " before the first window; nothing written");
   const Stats summary = report.summary(stats, agents.size());
   report.finish(summary);
   if (json) {

@@ -35,29 +35,22 @@ double peak_rss_mb() {
 
 RunReport::RunReport(std::unique_ptr<CompactPlanWriter> plan, const std::string& csv_path,
                      std::int64_t steps, bool quiet)
-    : plan_(std::move(plan)), csv_path_(csv_path), steps_(steps), quiet_(quiet), tty_(::isatty(2) != 0) {
-  if (!csv_path_.empty()) {
-    const std::filesystem::path t(csv_path_);
-    csv_temp_ = ((t.has_parent_path() ? t.parent_path() : ".") /
-                 ("." + t.filename().string() + ".tmp." + std::to_string(::getpid())))
-                    .string();
-    csv_ = std::fopen(csv_temp_.c_str(), "w");
-    if (!csv_) throw Error(Code::InputError, csv_path_ + ": cannot write: " + std::strerror(errno));
-    std::fputs("step,tasks_finished,errands_finished,planning_ms,idle,stalled,cpu_ms\n", csv_);
+    : plan_(std::move(plan)), steps_(steps), quiet_(quiet), tty_(::isatty(2) != 0) {
+  if (!csv_path.empty()) {
+    csv_ = std::make_unique<AtomicWrite>(csv_path);
+    csv_->write("step,tasks_finished,errands_finished,planning_ms,idle,stalled,cpu_ms\n");
   }
-  step_ms_.reserve(std::size_t(steps));
-  step_cpu_ms_.reserve(std::size_t(steps));
-  step_tasks_.reserve(std::size_t(steps));
+  // The per-step numbers grow as steps run; reserve only what a long run surely uses.
+  const std::size_t reserve = std::size_t(std::clamp<std::int64_t>(steps, 0, std::int64_t(1) << 20));
+  step_ms_.reserve(reserve);
+  step_cpu_ms_.reserve(reserve);
+  step_tasks_.reserve(reserve);
 }
 
-RunReport::~RunReport() {
-  if (csv_) {
-    std::fclose(csv_);
-    std::remove(csv_temp_.c_str());
-  }
-}
+RunReport::~RunReport() = default;
 
 void RunReport::on_window(const ExecutedWindow& w) {
+  ++windows_;
   if (plan_) plan_->add_window(double(w.first_step), *w.trajectories);
 }
 
@@ -66,9 +59,12 @@ void RunReport::on_step(const StepRecord& r) {
   step_cpu_ms_.push_back(float(r.cpu_ms));
   step_tasks_.push_back(r.tasks_finished);
   finished_ += r.tasks_finished;
-  if (csv_)
-    std::fprintf(csv_, "%lld,%d,%d,%.4f,%d,%d,%.4f\n", static_cast<long long>(r.step), r.tasks_finished,
-                 r.errands_finished, r.planning_ms, r.idle, r.stalled, r.cpu_ms);
+  if (csv_) {
+    char line[2048];
+    const int n = std::snprintf(line, sizeof line, "%lld,%d,%d,%.4f,%d,%d,%.4f\n", static_cast<long long>(r.step),
+                                r.tasks_finished, r.errands_finished, r.planning_ms, r.idle, r.stalled, r.cpu_ms);
+    csv_->write(line, std::size_t(std::clamp(n, 0, int(sizeof line) - 1)));
+  }
   if (quiet_) return;
   const std::int64_t done = r.step + 1;
   double ms = 0.0;
@@ -177,15 +173,7 @@ std::string RunReport::text(const Stats& m, const RunStats& s) const {
 }
 
 void RunReport::finish(const Stats& summary) {
-  if (csv_) {
-    const bool ok = std::fflush(csv_) == 0;
-    std::fclose(csv_);
-    csv_ = nullptr;
-    if (!ok || std::rename(csv_temp_.c_str(), csv_path_.c_str()) != 0) {
-      std::remove(csv_temp_.c_str());
-      throw Error(Code::InputError, csv_path_ + ": cannot write");
-    }
-  }
+  if (csv_) csv_->commit();
   if (plan_) {
     nlohmann::ordered_json j = nlohmann::ordered_json::object();
     j["solved"] = true;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "taut/io/atomic_write.hpp"
 #include "taut/io/compact_plan.hpp"
 #include "taut/runtime/runner.hpp"
 
@@ -24,18 +25,21 @@ class RunReport : public RunObserver {
   // Summary numbers (plan-file stats: numbers only) and the printed summary.
   Stats summary(const RunStats& s, std::size_t agents) const;
   std::string text(const Stats& summary, const RunStats& s) const;
-  // Finishes the outputs (atomic renames); the CSV and the plan.
+  // Finishes the outputs (atomic renames); the CSV and the plan. Not
+  // finishing them (destroying the report) leaves any old files as they were.
   void finish(const Stats& summary);
+  // Windows executed so far (a run stopped before its first has nothing to write).
+  std::size_t windows() const { return windows_; }
 
  private:
   std::unique_ptr<CompactPlanWriter> plan_;
-  std::string csv_path_, csv_temp_;
-  std::FILE* csv_ = nullptr;
+  std::unique_ptr<AtomicWrite> csv_;
   std::int64_t steps_ = 0;
   bool quiet_ = false, tty_ = false;
   std::vector<float> step_ms_, step_cpu_ms_;
   std::vector<std::int32_t> step_tasks_;
   std::int64_t finished_ = 0;
+  std::size_t windows_ = 0;
   std::int64_t last_line_ = -1;
 };
 

@@ -24,6 +24,7 @@
 
 #include "commands.hpp"
 #include "interrupt.hpp"
+#include "path_clash.hpp"
 #include "plugin_path_option.hpp"
 #include "taut/io/movingai.hpp"
 #include "taut/io/plan_file.hpp"
@@ -181,8 +182,19 @@ std::string usage_problem(const SliceOptions& o) {
   return {};
 }
 
+// The four files written for --out F.map: F.map, F.json, F.pgm, F.yaml.
+std::vector<std::string> output_paths(const std::string& out) {
+  std::filesystem::path base(out);
+  if (base.extension() == ".map") base.replace_extension();
+  return {out, base.string() + ".json", base.string() + ".pgm", base.string() + ".yaml"};
+}
+
 int run_slice(const SliceOptions& o) {
   if (const std::string why = usage_problem(o); !why.empty()) return fail(Code::UsageError, why);
+  const std::vector<std::string> outs = output_paths(o.out);
+  refuse_path_clashes("slice", {{"--out", outs[0]}, {"--out (its .json)", outs[1]}, {"--out (its .pgm)", outs[2]},
+                                {"--out (its .yaml)", outs[3]}},
+                      {{"--octomap", o.octomap}});
   Grid grid;
   try {
     Registry registry;
@@ -202,11 +214,7 @@ int run_slice(const SliceOptions& o) {
   }
 
   const std::filesystem::path out(o.out);
-  std::filesystem::path base = out;
-  if (base.extension() == ".map") base.replace_extension();
-  const std::string json_path = base.string() + ".json";
-  const std::string pgm_path = base.string() + ".pgm";
-  const std::string yaml_path = base.string() + ".yaml";
+  const std::string &json_path = outs[1], &pgm_path = outs[2], &yaml_path = outs[3];
   const Counts counts = count(grid);
   if (interrupted()) return fail(Code::Cancelled, "cancelled; nothing written");
   try {

@@ -1,6 +1,8 @@
 #include "sweep.hpp"
 
+#include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <set>
 #include <toml++/toml.h>
@@ -60,9 +62,13 @@ class SweepReader {
   std::vector<Int> positive_ints(const toml::table& t, const char* key, bool required, bool allow_zero) const {
     std::vector<Int> out;
     for (const toml::node& e : array(t, key, required)) {
+      // Checked on the file's full 64-bit value, then converted.
       const auto* v = e.as_integer();
-      if (!v || v->get() < (allow_zero ? 0 : 1))
-        fail(e.source(), std::string(key) + (allow_zero ? ": expected integers >= 0" : ": expected integers > 0"));
+      constexpr auto most = std::numeric_limits<Int>::max();
+      const bool fits = v && (std::uint64_t(v->get()) <= std::uint64_t(most) || v->get() < 0);
+      if (!v || v->get() < (allow_zero ? 0 : 1) || !fits)
+        fail(e.source(), std::string(key) + (allow_zero ? ": expected integers >= 0" : ": expected integers > 0") +
+                             " and at most " + std::to_string(most));
       out.push_back(static_cast<Int>(v->get()));
     }
     return out;
@@ -87,7 +93,8 @@ class SweepReader {
     if (s->contains("seeds")) sweep.seeds = positive_ints<std::uint64_t>(*s, "seeds", true, true);
     if (const toml::node* n = s->get("time_limit")) {
       const std::optional<double> v = n->value<double>();
-      if (!v || !(*v > 0.0)) fail(n->source(), "sweep.time_limit: expected seconds > 0");
+      if (!v || !(*v > 0.0 && *v <= kMaxRunSeconds))
+        fail(n->source(), "sweep.time_limit: expected seconds > 0 and at most " + std::to_string(int(kMaxRunSeconds)));
       sweep.time_limit = *v;
     }
     if (const toml::node* n = s->get("jobs")) {

@@ -6,7 +6,7 @@
 //   configs = ["raw", "default"]   # bundled config names, or .toml paths relative to this file
 //   agents = [10, 20, 50]
 //   seeds = [0]                     # optional, default [0]
-//   time_limit = 60.0               # optional: seconds per run (else each config's own)
+//   time_limit = 60.0               # optional: seconds per run, up to 1e6 (else each config's own)
 //   jobs = 2                        # optional: runs at a time
 //
 //   [[instances]]                   # one per map; paths relative to this file
@@ -47,6 +47,10 @@ struct SweepInstance {
   std::vector<std::string> scen_paths;
   std::vector<int> agents;  // empty: the sweep's
 };
+
+// The longest time a run may be given (time_limit, --time-limit, --kill-after):
+// 1,000,000 s, about eleven days.
+inline constexpr double kMaxRunSeconds = 1e6;
 
 struct Sweep {
   std::vector<SweepInstance> instances;

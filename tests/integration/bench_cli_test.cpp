@@ -151,7 +151,9 @@ TEST_F(Bench, AHangingRunIsKilledAtItsDeadlineAsOneRow) {
   const std::string csv = tmp("h.csv");
   const std::string hang = failing_config("hang", "hang");
   const CliRun r = taut("bench" + kInstance + " --agents 2 --config " + hang + " --kill-after 1 --out " + csv);
-  ASSERT_EQ(r.code, 0) << r.output;
+  // Its only run failed: the sweep says so with exit 10.
+  ASSERT_EQ(r.code, 10) << r.output;
+  EXPECT_NE(r.output.find("every run failed (1 of 1)"), std::string::npos) << r.output;
   const std::vector<Row> rows = read_csv(csv);
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].at("status"), "timeout");

@@ -25,12 +25,7 @@ std::int64_t unzigzag(std::uint64_t v) { return std::int64_t(v >> 1) ^ -std::int
 }  // namespace
 
 CompactPlanWriter::CompactPlanWriter(const std::string& path, const CompactPlanHeader& header)
-    : path_(path) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
-  temp_ = (folder / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()))).string();
-  file_ = std::fopen(temp_.c_str(), "wb");
-  if (!file_) throw Error(Code::InputError, path + ": cannot write: " + std::strerror(errno));
+    : out_(std::make_unique<AtomicWrite>(path)) {
   nlohmann::ordered_json j;
   j["map"] = header.map;
   j["width"] = header.width;
@@ -47,16 +42,10 @@ CompactPlanWriter::CompactPlanWriter(const std::string& path, const CompactPlanH
     last_[i] = {-1.0, double(header.starts[i].x), double(header.starts[i].y)};
 }
 
-CompactPlanWriter::~CompactPlanWriter() {
-  if (file_) {
-    std::fclose(file_);
-    std::remove(temp_.c_str());
-  }
-}
+CompactPlanWriter::~CompactPlanWriter() = default;
 
 void CompactPlanWriter::put(const void* data, std::size_t n) {
-  if (std::fwrite(data, 1, n, file_) != n)
-    throw Error(Code::InputError, path_ + ": cannot write: " + std::strerror(errno));
+  out_->write(data, n);
   bytes_ += n;
 }
 
@@ -106,13 +95,7 @@ void CompactPlanWriter::finish(const std::string& stats_json) {
   put("S", 1);
   put(stats_json.data(), stats_json.size());
   put("\n", 1);
-  const bool ok = std::fflush(file_) == 0 && ::fsync(fileno(file_)) == 0;
-  const bool closed = std::fclose(file_) == 0;
-  file_ = nullptr;
-  if (!ok || !closed || std::rename(temp_.c_str(), path_.c_str()) != 0) {
-    std::remove(temp_.c_str());
-    throw Error(Code::InputError, path_ + ": cannot write: " + std::strerror(errno));
-  }
+  out_->commit();
 }
 
 // ---- reading ------------------------------------------------------------------

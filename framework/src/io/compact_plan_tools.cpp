@@ -94,20 +94,8 @@ void compact_plan_to_json(const std::string& compact_path, const std::string& js
       for (std::size_t i = 0; i < window.size(); ++i) count[i] += window[i].waypoints.size();
     stats = reader.stats_json();
   }
-  const std::filesystem::path target(json_path);
-  const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
-  const std::string temp =
-      (folder / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()))).string();
-  std::FILE* f = std::fopen(temp.c_str(), "wb");
-  if (!f) throw Error(Code::InputError, json_path + ": cannot write: " + std::strerror(errno));
-  auto fail = [&] {
-    std::fclose(f);
-    std::remove(temp.c_str());
-    throw Error(Code::InputError, json_path + ": cannot write: " + std::strerror(errno));
-  };
-  auto write = [&](const std::string& s) {
-    if (std::fwrite(s.data(), 1, s.size(), f) != s.size()) fail();
-  };
+  AtomicWrite out(json_path);
+  auto write = [&](const std::string& s) { out.write(s); };
   std::string text = "{\"format\":\"taut-plan\",\"version\":1,\"map\":";
   text += nlohmann::json(header.map).dump();
   text += ",\"width\":" + std::to_string(header.width) + ",\"height\":" + std::to_string(header.height) +
@@ -157,11 +145,7 @@ void compact_plan_to_json(const std::string& compact_path, const std::string& js
     first = last;
   }
   write("],\n\"stats\":" + (stats.empty() ? std::string("{}") : stats) + "}\n");
-  if (std::fflush(f) != 0 || ::fsync(fileno(f)) != 0) fail();
-  if (std::fclose(f) != 0 || std::rename(temp.c_str(), json_path.c_str()) != 0) {
-    std::remove(temp.c_str());
-    throw Error(Code::InputError, json_path + ": cannot write: " + std::strerror(errno));
-  }
+  out.commit();
 }
 
 }  // namespace taut

@@ -23,6 +23,7 @@
 #include "taut/core/grid.hpp"
 #include "taut/core/trajectory.hpp"
 #include "taut/core/validator.hpp"
+#include "taut/io/atomic_write.hpp"
 
 namespace taut {
 
@@ -34,8 +35,8 @@ struct CompactPlanHeader {
   std::vector<Cell> starts;
 };
 
-// Writes to a temporary file beside `path`; finish() renames it into place,
-// destroying an unfinished writer removes it (no half-written output).
+// Writes through an AtomicWrite (taut/io/atomic_write.hpp): finish() puts the
+// file in place, destroying an unfinished writer leaves the old one.
 class TAUT_API CompactPlanWriter {
  public:
   CompactPlanWriter(const std::string& path, const CompactPlanHeader& header);
@@ -51,11 +52,9 @@ class TAUT_API CompactPlanWriter {
  private:
   void put(const void* data, std::size_t n);
   void put_varint(std::uint64_t v);
-  std::string path_, temp_;
-  std::FILE* file_ = nullptr;
+  std::unique_ptr<AtomicWrite> out_;
   std::vector<Waypoint> last_;  // each agent's last waypoint so far
   std::size_t bytes_ = 0;
-  std::string buffer_;
 };
 
 class TAUT_API CompactPlanReader {

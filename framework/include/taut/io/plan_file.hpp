@@ -15,6 +15,7 @@
 #include "taut/core/grid.hpp"
 #include "taut/core/plan.hpp"
 #include "taut/core/problem.hpp"
+#include "taut/io/atomic_write.hpp"  // write_file_atomically, for the writers that include this
 
 namespace taut {
 
@@ -37,13 +38,5 @@ TAUT_API void write_plan_file(const PlanFile& plan, const std::string& path);
 // Throws Error(InputError) on malformed input: "file:line:col: ..." for JSON
 // syntax, "file: agents[3].path[2]: ..." for content in the wrong shape.
 TAUT_API PlanFile read_plan_file(const std::string& path);
-
-// Writes `text` to `path` atomically (temporary file in the same folder,
-// flushed, then renamed). Throws Error(InputError) on failure.
-TAUT_API void write_file_atomically(const std::string& path, const std::string& text);
-// Writes several files all or nothing: each to a temporary file first, then
-// renamed into place; if any step fails every target keeps its old content
-// (or stays absent) and Error(InputError) names the file that failed.
-TAUT_API void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
 
 }  // namespace taut
