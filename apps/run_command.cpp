@@ -152,8 +152,8 @@ int run_lifelong(const RunOptions& o) {
   if (!st.ok() && !stopped) fail(st.code, st.describe());
   // Stopped before its first window: an old output is kept, not replaced by an empty run.
   if (stopped && report.windows() == 0)
-    return report_error(int(st.code), "run " + std::string(code_name(st.code)) + ": " + st.message +
-                                          " before the first window; nothing written");
+    return report_error(int(st.code), "run " + std::string(code_name(st.code)) +
+                                          " before its first window: nothing written, existing outputs kept");
   const Stats summary = report.summary(stats, agents.size());
   report.finish(summary);
   if (json) {
