@@ -70,3 +70,5 @@ add_dependencies(integration_bench_test taut_cli)
 # What the commands write: through links, into FIFOs, never over their inputs.
 taut_add_test(integration_outputs_cli_test SOURCES outputs_cli_test.cpp LIBRARIES taut_test_support)
 add_dependencies(integration_outputs_cli_test taut_cli)
+taut_add_test(integration_bench_report_errors_test SOURCES bench_report_errors_test.cpp LIBRARIES taut_test_support)
+add_dependencies(integration_bench_report_errors_test taut_cli)
