@@ -52,7 +52,8 @@ std::string usage_problem(const BenchOptions& o) {
     if (n <= 0) return "--agents " + std::to_string(n) + ": agent counts must be positive";
   if (std::string why = seconds_problem("--time-limit", o.time_limit); !why.empty()) return why;
   if (std::string why = seconds_problem("--kill-after", o.kill_after); !why.empty()) return why;
-  if (o.jobs && *o.jobs < 1) return "--jobs must be >= 1";
+  if (o.jobs && (*o.jobs < 1 || *o.jobs > kMaxJobs))
+    return "--jobs " + std::to_string(*o.jobs) + ": expected 1 to " + std::to_string(kMaxJobs);
   std::error_code ec;
   if (!o.plans_dir.empty() && fs::exists(o.plans_dir, ec) && !fs::is_directory(o.plans_dir, ec))
     return "--plans " + o.plans_dir + ": not a folder";

@@ -62,7 +62,7 @@ std::string table(const ReportData& data, const std::vector<Column>& wanted, con
   for (const std::string& config : data.configs())
     if (!shown.count(config))
       for (const Column& t : others)
-        if (data.has_metric(config, t.metric)) cols.push_back({t.header + " " + config, config, t.metric, t.format});
+        if (data.has_metric(config, t.metric)) cols.push_back({std::string(t.header).append(" ").append(config), config, t.metric, t.format});
   if (cols.empty()) return "_No runs with the numbers this table shows._\n";
   std::string out = "| map | agents |";
   for (const Column& c : cols) out += " " + c.header + " |";
@@ -122,17 +122,19 @@ std::string configs_line(const ReportData& data, const ReportRoles& roles, const
       {smooth, "string pulling without repair"},
       {roles.pibt4, "the pipeline on 4-connected PiBT"},
       {roles.naive, "string pulling ignoring critical regions"}};
-  std::string line;
+  std::string line = "Configs:";
   std::set<std::string> described;
   for (const auto& [config, what] : parts)
     if (data.has_config(config) && described.insert(config).second)
-      line += (line.empty() ? "Configs: `" : "; `") + config + "` " + what;
-  std::string others;
+      line.append(described.size() > 1 ? "; `" : " `").append(config).append("` ").append(what);
+  std::size_t others = 0;
   for (const std::string& c : data.configs())
-    if (!described.count(c)) others += (others.empty() ? "`" : ", `") + c + "`";
-  if (!others.empty())
-    line += (line.empty() ? "Configs: " : "; other configs (columns after the paper's): ") + others;
-  return line + ".";
+    if (!described.count(c)) {
+      if (others++ == 0) line.append(described.empty() ? " " : "; other configs (columns after the paper's): ");
+      else line.append(", ");
+      line.append("`").append(c).append("`");
+    }
+  return line.append(".");
 }
 
 }  // namespace
@@ -254,7 +256,7 @@ std::string report_markdown(const ReportData& data, const ReportRoles& roles, co
      << "\n";
   md << "## Table 2: arclength\n\n"
      << "Σ over agents of the trajectory's Euclidean length; the lower bound is Σ any-angle shortest paths "
-        "around obstacles (from the `" << smooth << "` runs of the same instance).\n\n"
+        "around obstacles, from any run of the same instance that computed it (such as `" << smooth << "`).\n\n"
      << table(data, {{"lower bound", smooth, "lower_bound", format_length},
                      {"arclength " + full, full, "length", format_length},
                      {"arclength " + roles.raw, roles.raw, "length", format_length},

@@ -99,7 +99,8 @@ class SweepReader {
     }
     if (const toml::node* n = s->get("jobs")) {
       const auto* v = n->as_integer();
-      if (!v || v->get() < 1) fail(n->source(), "sweep.jobs: expected an integer >= 1");
+      if (!v || v->get() < 1 || v->get() > kMaxJobs)
+        fail(n->source(), "sweep.jobs: expected an integer >= 1 and at most " + std::to_string(kMaxJobs));
       sweep.jobs = static_cast<int>(v->get());
     }
     const toml::node* insts = doc.get("instances");

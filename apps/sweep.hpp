@@ -7,7 +7,7 @@
 //   agents = [10, 20, 50]
 //   seeds = [0]                     # optional, default [0]
 //   time_limit = 60.0               # optional: seconds per run, up to 1e6 (else each config's own)
-//   jobs = 2                        # optional: runs at a time
+//   jobs = 2                        # optional: runs at a time (1 to 1024)
 //
 //   [[instances]]                   # one per map; paths relative to this file
 //   map = "../maps/Berlin_1_256.map"
@@ -51,6 +51,8 @@ struct SweepInstance {
 // The longest time a run may be given (time_limit, --time-limit, --kill-after):
 // 1,000,000 s, about eleven days.
 inline constexpr double kMaxRunSeconds = 1e6;
+// The most runs at a time (jobs, --jobs).
+inline constexpr int kMaxJobs = 1024;
 
 struct Sweep {
   std::vector<SweepInstance> instances;

@@ -51,6 +51,7 @@ TEST(BenchErrors, BadFlagsAreUsageErrorsNamingTheValue) {
   TempDir dir("taut_bench_errors");
   const std::string base = "bench" + kInstance + " --config raw --out " + dir.file("r.csv");
   expect_one_line(taut(base + " --agents 2,-5"), 33, "--agents -5");
+  expect_one_line(taut(base + " --agents 2 --jobs 0"), 33, "--jobs 0");
   for (const std::string v : {"nan", "-1", "0", "inf", "1e300"}) {
     expect_one_line(taut(base + " --agents 2 --time-limit " + v), 33, "--time-limit " + (v == "1e300" ? "1e+300" : v));
     expect_one_line(taut(base + " --agents 2 --kill-after " + v), 33, "--kill-after " + (v == "1e300" ? "1e+300" : v));
@@ -70,6 +71,9 @@ TEST(BenchErrors, BadSweepNumbersAreConfigErrorsWithLineAndColumn) {
   const std::string g = dir.write("g.toml", "[sweep]\nconfigs = [\"raw\"]\n[[instances]]\nmap = \"m.map\"\n"
                                             "scens = [\"m.scen\"]\nagents = [4294967297]\n");
   expect_one_line(taut("bench " + g + " --dry-run"), 31, g + ":6:11: agents");
+  // Runs at a time: narrowed to an int, 4294967297 was one job.
+  const std::string j = dir.write("j.toml", "[sweep]\nconfigs = [\"raw\"]\nagents = [2]\njobs = 4294967297\n");
+  expect_one_line(taut("bench " + j + " --dry-run"), 31, j + ":4:8: sweep.jobs");
 }
 
 TEST(BenchErrors, PlansFolderThatIsAFileOrCannotBeMade) {
