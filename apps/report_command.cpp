@@ -1,5 +1,9 @@
 // taut report: a sweep's results CSV as Markdown tables shaped like the
 // paper's Tables 1-5, plus plots drawn by apps/report/plots.py (matplotlib).
+// Every file is written whole or not at all; a CSV with a non-finite or
+// negative number is refused naming its record (30); --out that is a file is
+// a usage error (33), one that cannot be made or written an input error (30);
+// without a python3 that has matplotlib the tables are written with a warning.
 #include <sys/wait.h>
 #include <unistd.h>
 

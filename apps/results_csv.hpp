@@ -30,8 +30,11 @@ std::string csv_line(const ResultRow& row);  // in result_columns() order, with 
 // record without its newline is returned in `partial` instead.
 std::vector<std::vector<std::string>> parse_csv(const std::string& text, std::string* partial = nullptr);
 
-// Reads a results CSV; throws Error(InputError) naming file and line if the
-// header is not taut's or a row is malformed. A partial last line is ignored.
+// Reads a results CSV; throws Error(InputError) naming file and record if the
+// header is not taut's or a row is malformed: a key that is not one, or a
+// number that is not finite (times, lengths, counts and memory must also be
+// >= 0; only `reduction` may be negative). A partial last line is ignored. A
+// folder or a device is refused by name.
 std::vector<ResultRow> read_results(const std::string& path);
 
 // A results file open for appending.

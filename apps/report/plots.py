@@ -81,6 +81,11 @@ def write_file(path, data):
             f.flush()
             os.fsync(f.fileno())
         os.replace(temp, target)
+        folder_fd = os.open(folder or ".", os.O_RDONLY)  # the rename lasts, as taut's own writes
+        try:
+            os.fsync(folder_fd)
+        finally:
+            os.close(folder_fd)
     except BaseException:
         try:
             os.unlink(temp)
