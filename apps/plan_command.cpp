@@ -20,6 +20,7 @@
 #include "map_flag.hpp"
 #include "render/mapf_vis_file.hpp"
 #include "interrupt.hpp"
+#include "path_clash.hpp"
 #include "plugin_path_option.hpp"
 #include "seed_option.hpp"
 #include "taut/io/instance.hpp"
@@ -140,6 +141,7 @@ int run_plan(const PlanOptions& o) {
     return report_error(static_cast<int>(Code::UsageError), "plan: --out - (standard output) is for --format mapf-vis");
   if (o.random < 0)
     return report_error(static_cast<int>(Code::UsageError), "plan: --random needs N > 0");
+  refuse_path_clashes("plan", {{"--out", o.out}}, {{"--map", o.map}, {"--scen", o.scen}, {"--config", o.config}});
   Registry registry;
   add_plugin_paths(registry, o.plugin_paths);
   Pipeline pipeline = load_pipeline(o, registry);

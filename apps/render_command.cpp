@@ -13,6 +13,7 @@
 #include "plan_map.hpp"
 #include "plugin_path_option.hpp"
 #include "render/picture_layout.hpp"
+#include "path_clash.hpp"
 #include "render/plan_drawing.hpp"
 #include "render/png_canvas.hpp"
 #include "render/render_input.hpp"
@@ -64,6 +65,8 @@ int run_render(const RenderOptions& o) {
   if (!svg && !png && !html) usage("--out must end in .svg, .png or .html (got '" + o.out + "')");
   if ((o.from || o.to) && !html) usage("--from and --to are for .html output");
   if (o.scale && (*o.scale < 1 || *o.scale > 256)) usage("--scale must be in [1, 256]");
+  refuse_path_clashes("render", {{"--out", o.out}},
+                      {{"plan", o.sources.plan}, {"--map", o.grid.map}, {"--raw", o.sources.raw}});
   PlanFile plan = render::read_plan_to_draw(o.sources.plan);
   if (html) check_window(o, render::time_span(plan));
   PlanGrid g = load_plan_grid("render", o.sources.plan, plan.map, o.grid);

@@ -14,6 +14,7 @@
 #include "interrupt.hpp"
 #include "map_flag.hpp"
 #include "plugin_path_option.hpp"
+#include "path_clash.hpp"
 #include "run_report.hpp"
 #include "seed_option.hpp"
 #include "taut/io/compact_plan.hpp"
@@ -88,7 +89,8 @@ void check_flags(const RunOptions& o) {
   if (!o.map.empty() && !o.agents) fail(Code::UsageError, "run: --map needs --agents N");
   if (o.agents && *o.agents <= 0) fail(Code::UsageError, "run: --agents must be positive");
   if (o.steps && (*o.steps <= 0 || *o.steps > L::kMaxSteps))
-    fail(Code::UsageError, "run: --steps must be in [1, " + std::to_string(L::kMaxSteps) + "]");
+    fail(Code::UsageError,
+         "run: --steps " + std::to_string(*o.steps) + ": must be in [1, " + std::to_string(L::kMaxSteps) + "]");
   if (o.rate && !(*o.rate >= 0.0 && *o.rate <= L::kMaxRate))  // NaN and inf too
     fail(Code::UsageError, "run: --rate " + number(*o.rate) + ": must be in [0, " +
                                std::to_string(std::int64_t(L::kMaxRate)) + "] (tasks per step)");
@@ -150,7 +152,7 @@ std::vector<CellId> team_starts(const RunOptions& o, const std::optional<LorrPro
 
 int run_lifelong(const RunOptions& o) {
   keep_freed_memory();
-  (void)interrupt_flag();  // Ctrl-C from the start: it also stops reading a long input
+  const std::atomic<bool>* cancel = interrupt_flag();  // Ctrl-C from the start: it also stops reading a long input
   check_flags(o);
   const std::string config = o.config.empty() ? locate_config("lifelong.toml") : locate_named_config(o.config);
 
@@ -169,6 +171,11 @@ int run_lifelong(const RunOptions& o) {
   check_source_takes_flags(o, c.source_type, lorr.has_value());
   refuse_ignored_map(o.map, config, c.pipeline);
   const std::string map = lorr ? lorr->map_file : o.map;
+  refuse_path_clashes("run", {{"--out", o.out}, {"--csv", o.csv}},
+                      {{"--problem", problem_path}, {"--map", map}, {"--config", config},
+                       {"the problem's agents file", lorr ? lorr->agent_file : ""},
+                       {"the problem's tasks file", lorr ? lorr->task_file : ""},
+                       {"--tasks", o.tasks == "random" ? "" : o.tasks}});
   const Grid grid = c.pipeline.build_graph({map}, Deadline::never());
 
   const std::vector<CellId> starts = team_starts(o, lorr, grid);
@@ -197,11 +204,15 @@ int run_lifelong(const RunOptions& o) {
   RunReport report(std::move(writer), o.csv, steps, o.quiet);
   Runner runner(c.pipeline, grid, *c.source, *c.assigner, c.runner);
   RunStats stats;
-  const Deadline deadline(Deadline::Clock::time_point::max(), interrupt_flag());
+  const Deadline deadline(Deadline::Clock::time_point::max(), cancel);
   const Status st = runner.run(agents, starts, steps, o.seed, deadline, report, stats);
   report.end_progress();
   const bool stopped = st.code == Code::Cancelled || st.code == Code::Timeout;
   if (!st.ok() && !stopped) fail(st.code, st.describe());
+  // Stopped before its first window: an old output is kept, not replaced by an empty run.
+  if (stopped && report.windows() == 0)
+    return report_error(int(st.code), "run " + std::string(code_name(st.code)) +
+                                          " before its first window: nothing written, existing outputs kept");
   const Stats summary = report.summary(stats, agents.size());
   report.finish(summary);
   if (json) {

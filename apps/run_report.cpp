@@ -41,19 +41,13 @@ double peak_rss_mb() {
 RunReport::RunReport(std::unique_ptr<CompactPlanWriter> plan, const std::string& csv_path,
                      std::int64_t steps, bool quiet)
     : plan_(std::move(plan)),
-      csv_path_(csv_path),
       steps_(steps),
       quiet_(quiet),
       tty_(::isatty(2) != 0),
       start_(std::chrono::steady_clock::now()) {
-  if (!csv_path_.empty()) {
-    const std::filesystem::path t(csv_path_);
-    csv_temp_ = ((t.has_parent_path() ? t.parent_path() : ".") /
-                 ("." + t.filename().string() + ".tmp." + std::to_string(::getpid())))
-                    .string();
-    csv_ = std::fopen(csv_temp_.c_str(), "w");
-    if (!csv_) throw Error(Code::InputError, csv_path_ + ": cannot write: " + std::strerror(errno));
-    std::fputs("step,tasks_finished,errands_finished,planning_ms,idle,stalled,cpu_ms\n", csv_);
+  if (!csv_path.empty()) {
+    csv_ = std::make_unique<AtomicWrite>(csv_path);
+    csv_->write("step,tasks_finished,errands_finished,planning_ms,idle,stalled,cpu_ms\n");
   }
   // Room for the run's numbers up front, but never more than a few MB: the
   // vectors grow past it as steps come.
@@ -63,14 +57,10 @@ RunReport::RunReport(std::unique_ptr<CompactPlanWriter> plan, const std::string&
   step_tasks_.reserve(room);
 }
 
-RunReport::~RunReport() {
-  if (csv_) {
-    std::fclose(csv_);
-    std::remove(csv_temp_.c_str());
-  }
-}
+RunReport::~RunReport() = default;
 
 void RunReport::on_window(const ExecutedWindow& w) {
+  ++windows_;
   if (plan_) plan_->add_window(double(w.first_step), *w.trajectories);
 }
 
@@ -79,9 +69,12 @@ void RunReport::on_step(const StepRecord& r) {
   step_cpu_ms_.push_back(float(r.cpu_ms));
   step_tasks_.push_back(r.tasks_finished);
   totals_.add(r);
-  if (csv_)
-    std::fprintf(csv_, "%lld,%d,%d,%.4f,%d,%d,%.4f\n", static_cast<long long>(r.step), r.tasks_finished,
-                 r.errands_finished, r.planning_ms, r.idle, r.stalled, r.cpu_ms);
+  if (csv_) {
+    char line[2048];
+    const int n = std::snprintf(line, sizeof line, "%lld,%d,%d,%.4f,%d,%d,%.4f\n", static_cast<long long>(r.step),
+                                r.tasks_finished, r.errands_finished, r.planning_ms, r.idle, r.stalled, r.cpu_ms);
+    csv_->write(line, std::size_t(std::clamp(n, 0, int(sizeof line) - 1)));
+  }
   if (quiet_) return;
   const std::int64_t done = r.step + 1;
   const double ms = totals_.planning_ms_mean();
@@ -204,15 +197,7 @@ std::string RunReport::text(const Stats& m, const RunStats& s) const {
 }
 
 void RunReport::finish(const Stats& summary) {
-  if (csv_) {
-    const bool ok = std::fflush(csv_) == 0;
-    std::fclose(csv_);
-    csv_ = nullptr;
-    if (!ok || std::rename(csv_temp_.c_str(), csv_path_.c_str()) != 0) {
-      std::remove(csv_temp_.c_str());
-      throw Error(Code::InputError, csv_path_ + ": cannot write");
-    }
-  }
+  if (csv_) csv_->commit();
   if (plan_) {
     nlohmann::ordered_json j = nlohmann::ordered_json::object();
     j["solved"] = true;

@@ -6,8 +6,8 @@
 //   configs = ["raw", "default"]   # bundled config names, or .toml paths relative to this file
 //   agents = [10, 20, 50]
 //   seeds = [0]                     # optional, default [0]
-//   time_limit = 60.0               # optional: seconds per run (else each config's own)
-//   jobs = 2                        # optional: runs at a time
+//   time_limit = 60.0               # optional: seconds per run, up to 1e6 (else each config's own)
+//   jobs = 2                        # optional: runs at a time (1 to 1024)
 //
 //   [[instances]]                   # one per map; paths relative to the data folder
 //   map = "Berlin_1_256.map"
@@ -47,6 +47,12 @@ struct SweepInstance {
   std::vector<std::string> scen_paths;
   std::vector<int> agents;  // empty: the sweep's
 };
+
+// The longest time a run may be given (time_limit, --time-limit, --kill-after):
+// 1,000,000 s, about eleven days.
+inline constexpr double kMaxRunSeconds = 1e6;
+// The most runs at a time (jobs, --jobs).
+inline constexpr int kMaxJobs = 1024;
 
 struct Sweep {
   std::vector<SweepInstance> instances;

@@ -80,3 +80,8 @@ add_test(NAME Docs.NoPathOutsideTheRepository
 taut_add_test(integration_run_report_test SOURCES run_report_test.cpp ${PROJECT_SOURCE_DIR}/apps/run_report.cpp
               ${PROJECT_SOURCE_DIR}/apps/progress.cpp LIBRARIES nlohmann_json::nlohmann_json)
 target_include_directories(integration_run_report_test PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+# What the commands write: through links, into FIFOs, never over their inputs.
+taut_add_test(integration_outputs_cli_test SOURCES outputs_cli_test.cpp LIBRARIES taut_test_support)
+add_dependencies(integration_outputs_cli_test taut_cli)
+taut_add_test(integration_bench_report_errors_test SOURCES bench_report_errors_test.cpp LIBRARIES taut_test_support)
+add_dependencies(integration_bench_report_errors_test taut_cli)
