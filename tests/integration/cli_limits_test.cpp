@@ -186,7 +186,7 @@ TEST_F(Cli, RunFlagsThatSizeAllocationsAreBounded) {
                                tmp("out.json") + " --steps ";
   expect_clean_failure(taut(no_steps + "1e10"), 33, "--steps", tmp("out.json"));  // not an integer
   for (const char* steps : {"10000000000", "9223372036854775807"})
-    expect_clean_failure(taut(no_steps + steps), 33, "--steps must be in [1, 100000000]", tmp("out.json"));
+    expect_clean_failure(taut(no_steps + steps), 33, std::string("--steps ") + steps + ": must be in [1, 100000000]", tmp("out.json"));
   // At the bounds the run goes.
   const std::string short_run = "run --map tests/fixtures/run/rooms-14x6.map --agents 2 --tasks random --steps 2 -q";
   const CliRun most_tasks = taut(short_run + " --rate 10000 --errands 1");
