@@ -123,6 +123,44 @@ Task task(const Grid& g, std::int64_t step, std::vector<Cell> errands) {
   return t;
 }
 
+// The runner's own checks, before anything is written: sizes, cells on the
+// map and free, distinct starts. A wrong input is an InputError and the
+// observer sees nothing.
+TEST(Runner, RefusesStartsThatDoNotFit) {
+  Fleet base = rooms({{0, 0}, {13, 4}});
+  ScriptedSource source({});
+  const CellId wall = [&] {
+    for (CellId c = 0; c < CellId(base.grid.size()); ++c)
+      if (!base.grid.free(c)) return c;
+    return kNoCell;
+  }();
+  ASSERT_NE(wall, kNoCell);
+  struct Case {
+    const char* what;
+    std::vector<CellId> starts;
+    const char* says;
+  };
+  const CellId size = CellId(base.grid.size());
+  const std::vector<Case> cases = {
+      {"one start for two agents", {base.starts[0]}, "2 agents but 1 starts"},
+      {"three starts for two agents", {base.starts[0], base.starts[1], 5}, "2 agents but 3 starts"},
+      {"a cell past the map", {base.starts[0], size}, "off the map"},
+      {"a negative cell", {-3, base.starts[1]}, "off the map"},
+      {"a far cell", {base.starts[0], 1 << 30}, "off the map"},
+      {"a blocked cell", {base.starts[0], wall}, "blocked"},
+      {"the same cell twice", {base.starts[1], base.starts[1]}, "two agents start on"},
+  };
+  for (const Case& c : cases) {
+    Fleet r = rooms({{0, 0}, {13, 4}});
+    r.starts = c.starts;
+    run(r, source, RunnerOptions{}, 10);
+    EXPECT_EQ(r.status.code, Code::InputError) << c.what;
+    EXPECT_NE(r.status.message.find(c.says), std::string::npos) << c.what << ": " << r.status.message;
+    EXPECT_TRUE(r.rec.raws.empty() && r.rec.steps.empty()) << c.what;
+    EXPECT_EQ(r.stats.replans, 0) << c.what;
+  }
+}
+
 TEST(Runner, TasksArrivingAtSteps0_7_13AreAllServed) {
   Fleet r = rooms({{0, 0}, {13, 4}, {6, 2}});
   ScriptedSource source({task(r.grid, 0, {{13, 0}}), task(r.grid, 7, {{0, 4}, {7, 0}}),

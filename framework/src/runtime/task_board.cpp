@@ -46,8 +46,8 @@ void TaskBoard::compact() {
   order_.resize(k);
 }
 
-void TaskBoard::unstarted(std::vector<const Task*>& tasks, std::vector<std::int32_t>& agents) const {
-  const_cast<TaskBoard*>(this)->compact();
+void TaskBoard::unstarted(std::vector<const Task*>& tasks, std::vector<std::int32_t>& agents) {
+  compact();
   tasks.clear();
   agents.clear();
   for (std::int64_t id : order_) {

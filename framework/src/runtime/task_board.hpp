@@ -25,8 +25,9 @@ class TaskBoard {
   std::size_t open() const { return tasks_.size(); }
   std::size_t unassigned() const { return unassigned_; }
 
-  // Tasks not started yet, oldest first, and their agents (or -1).
-  void unstarted(std::vector<const Task*>& tasks, std::vector<std::int32_t>& agents) const;
+  // Tasks not started yet, oldest first, and their agents (or -1). Not
+  // const: it first drops the ids of tasks started or finished since.
+  void unstarted(std::vector<const Task*>& tasks, std::vector<std::int32_t>& agents);
   // Applies an assignment of the tasks unstarted() listed; returns how many
   // tasks changed agent (reassignments, not first assignments).
   std::int64_t apply(const std::vector<const Task*>& tasks, const std::vector<std::int32_t>& agents);
