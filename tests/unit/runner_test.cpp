@@ -9,6 +9,7 @@
 #include <map>
 
 #include "../common/io_helpers.hpp"
+#include "../common/run_helpers.hpp"
 #include "taut/core/moves.hpp"
 #include "taut/core/validator.hpp"
 #include "taut/io/movingai.hpp"
@@ -19,64 +20,16 @@
 namespace taut {
 namespace {
 
-std::string pipeline_toml(int connectivity, bool smooth) {
-  std::string t = std::string("[pipeline]\nplugin_path = [\"") + TAUT_PLUGIN_DIR + "\"]\n" +
-                  (smooth ? "stages = [\"generator\", \"smoother\", \"resolver\"]\n" : "stages = [\"generator\"]\n") +
-                  "[generator]\ntype = \"pibt8\"\nsearch = \"none\"\nconnectivity = " + std::to_string(connectivity) +
-                  "\n";
-  if (smooth)
-    t += "[smoother]\ntype = \"string_pull\"\n[resolver]\ntype = \"sipp\"\nconnectivity = " +
-         std::to_string(connectivity) + "\n";
-  return t;
-}
-
-Registry& registry() {
-  static Registry r;
-  return r;
-}
-
-// A task source a user could write: fixed tasks at fixed steps.
-class ScriptedSource : public TaskSource {
- public:
-  explicit ScriptedSource(std::vector<Task> tasks) : tasks_(std::move(tasks)) {}
-  Status start(const TaskSourceContext&) override { return Status::success(); }
-  Status release(std::int64_t step, std::size_t, std::size_t, std::vector<Task>& out) override {
-    for (const Task& t : tasks_)
-      if (t.release_step == step) out.push_back(t);
-    return Status::success();
-  }
-
- private:
-  std::vector<Task> tasks_;
-};
+using test_support::pipeline_toml;
+using test_support::Recorder;
+using test_support::registry;
+using test_support::ScriptedSource;
 
 std::shared_ptr<TaskAssigner> greedy() {
   auto a = registry().create<TaskAssigner>("greedy");
   a->configure(Params());
   return a;
 }
-
-struct Recorder : RunObserver {
-  std::vector<DiscretePlan> raws;
-  std::vector<std::vector<Trajectory>> windows;
-  std::vector<std::int64_t> first_steps;
-  std::vector<StepRecord> steps;
-  std::vector<std::vector<CellId>> positions;  // after each step
-  void on_window(const ExecutedWindow& w) override {
-    raws.push_back(*w.raw);
-    windows.push_back(*w.trajectories);
-    first_steps.push_back(w.first_step);
-  }
-  void on_step(const StepRecord& r) override {
-    steps.push_back(r);
-    positions.push_back(*r.positions);
-  }
-  int finished() const {
-    int n = 0;
-    for (const auto& s : steps) n += s.tasks_finished;
-    return n;
-  }
-};
 
 struct Fleet {
   Grid grid;

@@ -1,5 +1,5 @@
-// The receding-horizon loop: assign, set goals, plan a window, execute its
-// committed steps (arrivals, releases, stalls), repeat.
+// The receding-horizon loop in plan time: assign, set goals, plan and commit
+// a window from the committed plan's end; in wall time, execute a step.
 #include "run_loop.hpp"
 
 #include <algorithm>
@@ -8,13 +8,13 @@
 
 namespace taut {
 
-namespace {
-
 double cpu_now_ms() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
+
+namespace {
 
 Status stopped(Code code, std::int64_t step) {
   return Status::error(code, "stopped after " + std::to_string(step) + " steps");
@@ -24,23 +24,31 @@ Status stopped(Code code, std::int64_t step) {
 
 RunLoop::RunLoop(Pipeline& pipeline, const Grid& grid, TaskSource& source, TaskAssigner& assigner,
                  const RunnerOptions& o, const std::vector<Agent>& agents, const std::vector<CellId>& starts,
-                 std::uint64_t seed, RunObserver& observer, RunStats& stats)
+                 std::uint64_t seed, RunObserver& observer, RunStats& stats, RunPlugs plugs)
     : pipeline_(pipeline), grid_(grid), source_(source), assigner_(assigner), options_(o), agents_(agents),
-      seed_(seed), observer_(observer), stats_(stats), n_(agents.size()), board_(n_),
+      seed_(seed), observer_(observer), stats_(stats), plugs_(std::move(plugs)), n_(agents.size()), board_(n_),
       distances_(grid, o.connectivity, std::size_t(o.table_cache_mb * 1048576.0)), parking_(grid),
       pos_(starts), occupant_(grid.size(), -1), goal_(n_, kNoCell), task_goal_(n_, kNoCell), waited_(n_, 0),
-      best_(n_, 0.0f), since_progress_(n_, 0), stalled_(n_, 0), escape_until_(n_, -1), next_escape_(n_, 0) {
-  for (std::size_t i = 0; i < n_; ++i) occupant_[starts[i]] = std::int32_t(i);
+      best_(n_, 0.0f), since_progress_(n_, 0), stalled_(n_, 0), escape_until_(n_, -1), next_escape_(n_, 0),
+      credit_errands_(n_, 0), credit_tasks_(n_, 0), queue_(n_), progress_(n_, 0), cell_(starts),
+      delayed_until_(n_, 0), exec_(n_) {
+  for (std::size_t i = 0; i < n_; ++i) {
+    occupant_[starts[i]] = std::int32_t(i);
+    radii_.push_back(agents[i].radius);
+    const Vec2 c = cell_centre(grid, starts[i]);
+    exec_[i].waypoints = {{0.0, c.x(), c.y()}};
+  }
+  exec_raw_.configs = {starts};
 }
 
-Query RunLoop::window_query(std::int64_t step) const {
+Query RunLoop::window_query() const {
   Query q;
   q.agents = agents_;
   q.starts = pos_;
   q.goals = goal_;
-  q.seed = seed_ + std::uint64_t(step);
+  q.seed = seed_ + std::uint64_t(plan_time_);
   q.horizon = options_.window;
-  q.start_time = double(step);
+  q.start_time = double(plan_time_);
   q.waited = waited_;
   for (std::size_t i = 0; i < n_; ++i)
     if (escape_until_[i] >= 0) q.waited[i] = 0;  // a detour yields
@@ -53,7 +61,7 @@ int RunLoop::cut(const DiscretePlan& raw, int commit) const {
   const bool waiting = board_.unassigned() > 0;
   for (int k = 1; k < commit; ++k)
     for (std::size_t i = 0; i < n_; ++i) {
-      if (raw.configs[k][i] != goal_[i] || !board_.has_task(std::int32_t(i))) continue;
+      if (raw.configs[k][i] != goal_[i] || !board_.has_task(std::int32_t(i)) || lagging(i)) continue;
       if (options_.replan_early == ReplanEarly::Goal) return k;
       if (waiting) return k;  // Assign: agent i may finish and take a waiting task
     }
@@ -66,13 +74,20 @@ void RunLoop::count_window(const PipelineResult& r, double cpu_ms) {
   stats_.planning_ms += r.total_ms;
   for (const StageTiming& t : r.timings) stats_.stage_ms[t.stage] += t.ms;
   for (const auto& [k, v] : r.stats) stats_.stage_totals[k] += v;
+  const int done = r.raw.steps();
+  spread_ms_ = r.total_ms / done;
+  spread_cpu_ = cpu_ms / done;
+  spread_left_ = done;
+  exec_planning_ms_ += r.total_ms;
+  last_timings_ = r.timings;
 }
 
-// Agent `i` stands on `cell` after a step: errands, progress and stalls.
-void RunLoop::arrive(std::size_t i, CellId c, StepRecord& rec) {
+// Agent `i` stands on `cell` after a step of the plan: errands, progress and
+// stalls, in plan time.
+void RunLoop::arrive(std::size_t i, CellId c, int& errands, int& tasks) {
   occupant_[c] = std::int32_t(i);
   const bool had = board_.has_task(std::int32_t(i));
-  board_.arrive(std::int32_t(i), c, rec.errands_finished, rec.tasks_finished);
+  board_.arrive(std::int32_t(i), c, errands, tasks);
   if (had && !board_.has_task(std::int32_t(i))) need_assign_ = true;
   if (!had) return;
   ++waited_[i];
@@ -87,66 +102,67 @@ void RunLoop::arrive(std::size_t i, CellId c, StepRecord& rec) {
   }
 }
 
-Status RunLoop::execute_window(std::int64_t step, const PipelineResult& r, double cpu_ms) {
-  const int done = r.raw.steps();
-  observer_.on_window({step, done, &r.raw, &r.trajectories, r.total_ms, &r.timings});
-  for (int k = 1; k <= done; ++k) {
-    StepRecord rec;
-    rec.step = step + k - 1;
-    rec.planning_ms = r.total_ms / done;
-    rec.cpu_ms = cpu_ms / done;
-    rec.errands_finished = pending_errands_;
-    rec.tasks_finished = pending_tasks_;
-    pending_errands_ = pending_tasks_ = 0;
-    for (std::size_t i = 0; i < n_; ++i) {
-      if (occupant_[pos_[i]] == std::int32_t(i)) occupant_[pos_[i]] = -1;
-      pos_[i] = r.raw.configs[k][i];
+// Some agent has executed every committed step, and none lags too far.
+bool RunLoop::time_to_plan(std::int64_t steps) const {
+  if (plan_time_ >= steps) return false;
+  if (n_ == 0) return true;
+  const auto [lo, hi] = std::minmax_element(progress_.begin(), progress_.end());
+  return *hi == plan_time_ && plan_time_ - *lo <= options_.max_lag;
+}
+
+// Plans and commits the next window from the committed plan's end. `stop`:
+// the deadline passed while planning (status says so).
+Status RunLoop::plan(std::int64_t steps, const Deadline& deadline, bool& stop) {
+  const double cpu0 = cpu_now_ms();
+  if (need_assign_)
+    if (Status st = assign(plan_time_); !st.ok()) return st;
+  set_goals(plan_time_);
+  // An agent still executing earlier windows is planned to wait where its
+  // committed plan ends; it runs those waits at once when it gets there.
+  if (options_.hold_laggards)
+    for (std::size_t i = 0; i < n_; ++i)
+      if (lagging(i)) goal_[i] = pos_[i];
+  const int every = delayed_since_plan_ && options_.replan_after_delay ? 1 : options_.replan_every;
+  delayed_since_plan_ = false;
+  const int length = int(std::min<std::int64_t>(every, steps - plan_time_));
+  PipelineResult r = pipeline_.run_window(grid_, window_query(), length, deadline,
+                                          [&](const DiscretePlan& raw) { return cut(raw, length); });
+  if (!r.status.ok()) {
+    if ((r.status.code == Code::Cancelled || r.status.code == Code::Timeout) && deadline.expired()) {
+      stop = true;
+      return Status::error(r.status.code, r.status.message);
     }
-    for (std::size_t i = 0; i < n_; ++i) arrive(i, pos_[i], rec);
-    stats_.tasks_finished += rec.tasks_finished;
-    stats_.errands_finished += rec.errands_finished;
-    finished_since_release_ += std::size_t(rec.tasks_finished);
-    for (std::size_t i = 0; i < n_; ++i) {
-      rec.idle += !board_.has_task(std::int32_t(i));
-      rec.stalled += stalled_[i];
-    }
-    if (Status st = release(step + k); !st.ok()) return st;
-    rec.open = open_tasks();
-    rec.positions = &pos_;
-    observer_.on_step(rec);
+    return r.status;
   }
+  commit(r);
+  count_window(r, cpu_now_ms() - cpu0);
   return Status::success();
 }
 
 Status RunLoop::run(std::int64_t steps, const Deadline& deadline) {
   Status status = release(0);
   if (!status.ok()) return status;
+  plugs_.executor.start(n_);
   std::int64_t step = 0;
   while (step < steps) {
     if (deadline.expired()) {
       status = stopped(deadline.cancelled() ? Code::Cancelled : Code::Timeout, step);
       break;
     }
-    const double cpu0 = cpu_now_ms();
-    if (need_assign_)
-      if (Status st = assign(step); !st.ok()) return st;
-    set_goals(step);
-    const int commit = int(std::min<std::int64_t>(options_.replan_every, steps - step));
-    PipelineResult r = pipeline_.run_window(grid_, window_query(step), commit, deadline,
-                                            [&](const DiscretePlan& raw) { return cut(raw, commit); });
-    if (!r.status.ok()) {
-      if ((r.status.code == Code::Cancelled || r.status.code == Code::Timeout) && deadline.expired()) {
-        status = stopped(r.status.code, step);
+    if (time_to_plan(steps)) {
+      if (Status st = emit_window(step); !st.ok()) return st;
+      bool stop = false;
+      if (Status st = plan(steps, deadline, stop); !st.ok()) {
+        if (!stop) return st;
+        status = stopped(st.code, step);
         break;
       }
-      return r.status;
     }
-    const double cpu_ms = cpu_now_ms() - cpu0;
-    count_window(r, cpu_ms);
-    if (Status st = execute_window(step, r, cpu_ms); !st.ok()) return st;
-    step += r.raw.steps();
+    if (Status st = execute_step(step); !st.ok()) return st;
+    ++step;
     stats_.steps = step;
   }
+  if (Status st = emit_window(step); !st.ok()) return st;
   stats_.runner_tables_built = std::int64_t(distances_.tables_built());
   stats_.runner_tables_reused = std::int64_t(distances_.tables_reused());
   return status;

@@ -1,9 +1,12 @@
 #pragma once
 // Inside the runner: the state of one run and the steps of its loop, each in
 // its own file (run_tasks.cpp: releases and assignment; run_goals.cpp: the
-// window's goals; run_loop.cpp: planning and executing windows; runner.cpp:
-// the checks of the inputs and the loop itself).
+// window's goals; run_loop.cpp: planning windows in plan time;
+// run_execute.cpp: executing them in wall time; runner.cpp: the checks of
+// the inputs).
 #include <cstdint>
+#include <deque>
+#include <functional>
 #include <vector>
 
 #include "parking.hpp"
@@ -18,17 +21,27 @@ Status check_run_inputs(const Grid& grid, const std::vector<Agent>& agents, cons
                         const RunnerOptions& options);
 // Octile distance ignoring obstacles: a cheap progress measure for stalls.
 float octile(const Grid& g, CellId a, CellId b);
+// The process's CPU time in ms.
+double cpu_now_ms();
+
+struct RunPlugs {
+  Executor& executor;
+  DelaySource* delays = nullptr;
+  std::vector<FloorEvent> events;                  // sorted by step
+  std::function<std::vector<FloorEvent>()> posted;  // events posted during the run
+};
 
 class RunLoop {
  public:
   RunLoop(Pipeline& pipeline, const Grid& grid, TaskSource& source, TaskAssigner& assigner,
           const RunnerOptions& options, const std::vector<Agent>& agents, const std::vector<CellId>& starts,
-          std::uint64_t seed, RunObserver& observer, RunStats& stats);
+          std::uint64_t seed, RunObserver& observer, RunStats& stats, RunPlugs plugs);
 
   Status run(std::int64_t steps, const Deadline& deadline);
 
  private:
-  std::size_t open_tasks() const { return board_.open(); }
+  // Released tasks not finished by the executed agents.
+  std::size_t open_tasks() const { return board_.open() + unexecuted_tasks_; }
   // run_tasks.cpp
   Status release(std::int64_t step);
   Status assign(std::int64_t step);
@@ -37,11 +50,30 @@ class RunLoop {
   CellId detour(std::size_t agent, std::int64_t step, const std::vector<std::uint8_t>& targeted);
   void park(std::size_t agent, CellId previous, std::vector<std::uint8_t>& targeted);
   // run_loop.cpp
-  Query window_query(std::int64_t step) const;
+  bool time_to_plan(std::int64_t steps) const;
+  Status plan(std::int64_t steps, const Deadline& deadline, bool& stop);
+  Query window_query() const;
   int cut(const DiscretePlan& raw, int commit) const;
   void count_window(const PipelineResult& r, double cpu_ms);
-  Status execute_window(std::int64_t step, const PipelineResult& r, double cpu_ms);
-  void arrive(std::size_t agent, CellId cell, StepRecord& rec);
+  void arrive(std::size_t agent, CellId cell, int& errands, int& tasks);
+  // run_execute.cpp
+  void commit(const PipelineResult& r);
+  Status execute_step(std::int64_t step);
+  Status draw_delays(std::int64_t step, std::vector<std::uint8_t>& held);
+  void hold(std::size_t agent, std::int64_t step);
+  Status emit_window(std::int64_t step);
+
+  bool lagging(std::size_t i) const { return progress_[i] < plan_time_; }
+
+ public:
+  // One committed unit step of an agent, waiting to be executed.
+  struct PlannedStep {
+    std::vector<Waypoint> piece;  // plan time a .. a + 1
+    CellId cell = kNoCell;        // the raw plan's cell at a + 1
+    int errands = 0, tasks = 0;   // finished when it is executed
+  };
+
+ private:
 
   Pipeline& pipeline_;
   const Grid& grid_;
@@ -52,7 +84,9 @@ class RunLoop {
   std::uint64_t seed_;
   RunObserver& observer_;
   RunStats& stats_;
+  RunPlugs plugs_;
   std::size_t n_;
+  std::vector<double> radii_;
 
   TaskBoard board_;
   GridDistances distances_;
@@ -71,6 +105,32 @@ class RunLoop {
   bool need_assign_ = true;
   int pending_errands_ = 0, pending_tasks_ = 0;
   std::size_t finished_since_release_ = 0;
+
+  // Plan time: the committed plan ends at plan_time_, with every agent on
+  // pos_. The credits of an assignment (an agent already on its new task's
+  // first errand) go to the agent's next committed step.
+  std::int64_t plan_time_ = 0;
+  std::vector<int> credit_errands_, credit_tasks_;
+  std::size_t unexecuted_tasks_ = 0;  // finished in the plan, not yet executed
+  // Wall time: each agent's committed steps not executed, the plan time it
+  // has reached, where it is, and until when it is delayed.
+  std::vector<std::deque<PlannedStep>> queue_;
+  std::vector<std::int64_t> progress_;
+  std::vector<CellId> cell_;
+  std::vector<std::int64_t> delayed_until_;
+  std::vector<std::uint8_t> held_, go_, available_;
+  std::vector<DelayEvent> delay_events_;
+  bool delayed_since_plan_ = false;
+  // The executed window being made (since the last plan).
+  std::int64_t exec_first_ = 0;
+  std::vector<Trajectory> exec_;
+  DiscretePlan exec_raw_;
+  bool exec_check_ = false;  // an agent held: executed differs from planned
+  double exec_planning_ms_ = 0.0;
+  std::vector<StageTiming> last_timings_;
+  // A window's planning time and CPU, spread over its committed steps.
+  double spread_ms_ = 0.0, spread_cpu_ = 0.0;
+  int spread_left_ = 0;
 };
 
 }  // namespace taut

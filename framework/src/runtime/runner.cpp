@@ -4,6 +4,7 @@
 #include <string>
 
 #include "run_loop.hpp"
+#include "taut/runtime/dependency_executor.hpp"
 
 namespace taut {
 
@@ -42,8 +43,28 @@ Status Runner::run(const std::vector<Agent>& agents, const std::vector<CellId>& 
                    RunObserver& observer, RunStats& stats) {
   if (Status st = check_run_inputs(grid_, agents, starts, options_); !st.ok()) return st;
   if (steps < 0) return Status::error(Code::InputError, "runner: a negative number of steps");
-  RunLoop loop(pipeline_, grid_, source_, assigner_, options_, agents, starts, seed, observer, stats);
+  if (options_.max_lag < 0) return Status::error(Code::ConfigError, "runner: max_lag must be >= 0");
+  DependencyExecutor builtin;
+  RunPlugs plugs{executor_ ? *executor_ : builtin, delays_, events_, [this] { return take_posted(); }};
+  RunLoop loop(pipeline_, grid_, source_, assigner_, options_, agents, starts, seed, observer, stats,
+               std::move(plugs));
   return loop.run(steps, deadline);
+}
+
+void Runner::set_delays(DelaySource* delays) { delays_ = delays; }
+void Runner::set_executor(Executor* executor) { executor_ = executor; }
+void Runner::set_events(std::vector<FloorEvent> events) { events_ = std::move(events); }
+
+void Runner::post(const FloorEvent& e) {
+  std::lock_guard<std::mutex> lock(posted_mutex_);
+  posted_.push_back(e);
+}
+
+std::vector<FloorEvent> Runner::take_posted() {
+  std::lock_guard<std::mutex> lock(posted_mutex_);
+  std::vector<FloorEvent> out;
+  out.swap(posted_);
+  return out;
 }
 
 }  // namespace taut

@@ -6,21 +6,41 @@
 // with the task model of the League of Robot Runners (tasks are ordered
 // errands; a task may be reassigned until its first errand is reached).
 //
-// Every `replan_every` (h) steps the runner asks the pipeline for a window of
-// `window` (w >= h) steps from the agents' cells towards their current goals
-// and executes the first h (fewer when `replan_early` cuts the window at the
-// first step where an agent's goal changes). Only executed steps are smoothed
-// and repaired (Pipeline::run_window), so every window starts with all agents
-// on cell centres; each executed window passes the exact validator before it
-// is handed to the observer, and nothing of past windows is kept.
+// Plan time and wall time. The runner plans windows in plan time: a window of
+// `window` (w >= h) steps from the end of the committed plan (every agent on
+// a cell centre) towards the agents' current goals, of which the first
+// `replan_every` (h) are committed (fewer when `replan_early` cuts the window
+// at the first step where an agent's goal changes). Only committed steps are
+// smoothed and repaired (Pipeline::run_window). An Executor
+// (taut/runtime/executor.hpp; by default DependencyExecutor) then runs the
+// committed steps in wall time: each agent advances one planned unit step per
+// wall step as its delays (set_delays) and its dependencies on the others
+// allow, and holds its position otherwise. Without delays the two clocks
+// agree and the run is the plan.
+//
+// A new window is planned when some agent has executed every committed step
+// and no agent lags more than `max_lag` steps behind the plan's end; while one
+// does, the others hold (memory and the plan's lead stay bounded). Replanning
+// starts from the committed plan's end, so it never undoes a step a lagging
+// agent is bound to.
+//
+// What is observed, written, validated and counted is what was executed:
+// executed windows (the wall steps between two plans) pass the exact
+// validator before they are handed to the observer; a task counts as
+// finished when the executed agent reaches its last errand. The task board
+// runs in plan time (goals change as soon as the plan reaches an errand).
 #include <cstdint>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include "taut/core/agent.hpp"
 #include "taut/core/deadline.hpp"
+#include "taut/core/floor_event.hpp"
 #include "taut/plugin/task_assigner.hpp"
 #include "taut/plugin/task_source.hpp"
+#include "taut/runtime/delay_source.hpp"
+#include "taut/runtime/executor.hpp"
 #include "taut/runtime/pipeline.hpp"
 
 namespace taut {
@@ -47,15 +67,32 @@ struct RunnerOptions {
   // new distance table is needed (large maps, where each costs a search).
   bool escape_detour = true;
   int connectivity = 8;            // of the runner's own distances (assignment, parking)
+  // Execution: no new window while an agent lags more than this many steps
+  // behind the committed plan's end (>= 0).
+  int max_lag = 10;
+  // An agent still executing earlier windows when a window is planned is
+  // planned to wait where its committed plan ends (and catches up by running
+  // those waits at once); false: it is planned towards its goal like the
+  // others, and the lag it gathered stays.
+  bool hold_laggards = true;
+  // After a delay, the next window commits one step (replans at once).
+  bool replan_after_delay = false;
+  // Each executed window in which an agent held passes the exact validator
+  // (false: handed on unchecked, for tests of unsafe executors).
+  bool check_executed = true;
   double table_cache_mb = 256.0;   // the runner's distance tables
 };
 
-// One executed window, as it is made.
+// One executed window (the wall steps between two plans), as it is made.
+// Without delays it is the committed window; with them an agent may start or
+// end it off a cell centre (on a smoothed segment).
 struct ExecutedWindow {
-  std::int64_t first_step = 0;  // the window starts at time first_step
+  std::int64_t first_step = 0;  // the window starts at wall time first_step
   int steps = 0;                // executed steps
-  const DiscretePlan* raw = nullptr;                 // steps + 1 configurations
-  const std::vector<Trajectory>* trajectories = nullptr;  // validated
+  // steps + 1 configurations: each agent's planned cell at the plan time it
+  // has reached at each wall time.
+  const DiscretePlan* raw = nullptr;
+  const std::vector<Trajectory>* trajectories = nullptr;  // executed, validated
   double planning_ms = 0.0;
   const std::vector<StageTiming>* timings = nullptr;
 };
@@ -64,7 +101,7 @@ struct StepRecord {
   std::int64_t step = 0;  // the step that ends at time step + 1
   int tasks_finished = 0;
   int errands_finished = 0;
-  double planning_ms = 0.0;  // the window's planning time spread over its steps
+  double planning_ms = 0.0;  // a window's planning time spread over its committed steps
   // The process's CPU time for the window (the runner's assignment and goals
   // included), spread over its steps: the figure that holds on a shared
   // machine, where wall-clock time includes waiting for a core.
@@ -72,7 +109,9 @@ struct StepRecord {
   int idle = 0;              // agents without a task after this step
   int stalled = 0;           // agents without progress for stall_steps
   std::size_t open = 0;      // released tasks not finished, after this step's releases
-  const std::vector<CellId>* positions = nullptr;  // every agent's cell after this step
+  // Every agent's cell after this step (executed: its planned cell at the
+  // plan time it has reached).
+  const std::vector<CellId>* positions = nullptr;
 };
 
 class RunObserver {
@@ -91,6 +130,15 @@ struct RunStats {
   std::int64_t reassignments = 0;
   std::int64_t parking_moves = 0;
   std::int64_t runner_tables_built = 0, runner_tables_reused = 0;
+  // Execution.
+  std::int64_t delay_events = 0;
+  std::int64_t delayed_agent_steps = 0;  // agent-steps held by a delay
+  std::int64_t dependency_waits = 0;     // agent-steps held by the executor (with steps left)
+  std::int64_t breakdowns = 0;
+  std::int64_t map_changes = 0;
+  std::int64_t tables_rebuilt = 0;       // the runner's distance tables rebuilt after map changes
+  std::int64_t blocked_waits = 0;        // agent-steps waiting for a blocked errand
+  std::int64_t unreachable_tasks = 0;    // tasks dropped: every errand unreachable
   double planning_ms = 0.0;
   double cpu_ms = 0.0;  // process CPU time of the windows, runner included
   Stats stage_ms;      // per stage id, summed over windows
@@ -104,20 +152,38 @@ class TAUT_API Runner {
          RunnerOptions options);
   ~Runner();
 
-  // Runs `steps` steps from `starts` (distinct free cells). Stops at the
-  // first window boundary after the deadline (Code::Timeout / Cancelled,
-  // with every executed window already observed). Errors from the source,
-  // the assigner or the pipeline stop the run with their status.
+  // Where delays come from (nullptr: none); it must outlive run().
+  void set_delays(DelaySource* delays);
+  // The execution model (nullptr: DependencyExecutor); it must outlive run().
+  void set_executor(Executor* executor);
+  // Floor events, applied at their steps.
+  void set_events(std::vector<FloorEvent> events);
+  // A floor event sent while the runner runs (from any thread): applied at
+  // the next step boundary.
+  void post(const FloorEvent& e);
+
+  // Runs `steps` wall steps from `starts` (one distinct free cell per agent;
+  // InputError otherwise, before anything is written). Stops at the first
+  // step after the deadline (Code::Timeout / Cancelled, with every executed
+  // step already observed). Errors from the source, the assigner, the delay
+  // source, the executor or the pipeline stop the run with their status.
   Status run(const std::vector<Agent>& agents, const std::vector<CellId>& starts, std::int64_t steps,
              std::uint64_t seed, const Deadline& deadline, RunObserver& observer, RunStats& stats);
 
+  // Inside the run: takes the events posted so far.
+  std::vector<FloorEvent> take_posted();
+
  private:
-  struct State;
   Pipeline& pipeline_;
   const Grid& grid_;
   TaskSource& source_;
   TaskAssigner& assigner_;
   RunnerOptions options_;
+  DelaySource* delays_ = nullptr;
+  Executor* executor_ = nullptr;
+  std::vector<FloorEvent> events_;
+  std::mutex posted_mutex_;
+  std::vector<FloorEvent> posted_;
 };
 
 }  // namespace taut
