@@ -62,7 +62,7 @@ Status RunLoop::draw_delays(std::int64_t step, std::vector<std::uint8_t>& held) 
   held.assign(n_, 0);
   if (plugs_.delays) {
     available_.assign(n_, 0);
-    for (std::size_t i = 0; i < n_; ++i) available_[i] = delayed_until_[i] <= step;
+    for (std::size_t i = 0; i < n_; ++i) available_[i] = delayed_until_[i] <= step && !broken_[i];
     delay_events_.clear();
     plugs_.delays->delays_at(step, available_, delay_events_);
     for (const DelayEvent& d : delay_events_) {
@@ -91,6 +91,7 @@ void RunLoop::hold(std::size_t i, std::int64_t step) {
 
 Status RunLoop::execute_step(std::int64_t step) {
   const double cpu0 = cpu_now_ms();
+  if (Status st = apply_events(step); !st.ok()) return st;
   if (Status st = draw_delays(step, held_); !st.ok()) return st;
   plugs_.executor.advance(step, progress_, held_, go_);
   if (go_.size() != n_) return Status::error(Code::PluginError, "executor: a wrong-sized answer");

@@ -30,7 +30,7 @@ CellId RunLoop::detour(std::size_t i, std::int64_t step, const std::vector<std::
 void RunLoop::park(std::size_t i, CellId p, std::vector<std::uint8_t>& targeted) {
   task_goal_[i] = kNoCell;
   CellId g = pos_[i];
-  if (options_.park_idle) {
+  if (options_.park_idle && !broken_[i]) {
     if (p != kNoCell && p != pos_[i] && !parking_.in_the_way(p) && occupant_[p] < 0 && !targeted[p] &&
         !board_.has_task(std::int32_t(i)))
       g = p;

@@ -31,7 +31,7 @@ RunLoop::RunLoop(Pipeline& pipeline, const Grid& grid, TaskSource& source, TaskA
       pos_(starts), occupant_(grid.size(), -1), goal_(n_, kNoCell), task_goal_(n_, kNoCell), waited_(n_, 0),
       best_(n_, 0.0f), since_progress_(n_, 0), stalled_(n_, 0), escape_until_(n_, -1), next_escape_(n_, 0),
       credit_errands_(n_, 0), credit_tasks_(n_, 0), queue_(n_), progress_(n_, 0), cell_(starts),
-      delayed_until_(n_, 0), exec_(n_) {
+      delayed_until_(n_, 0), broken_(n_, 0), broken_until_(n_, 0), exec_(n_) {
   for (std::size_t i = 0; i < n_; ++i) {
     occupant_[starts[i]] = std::int32_t(i);
     radii_.push_back(agents[i].radius);
@@ -41,31 +41,79 @@ RunLoop::RunLoop(Pipeline& pipeline, const Grid& grid, TaskSource& source, TaskA
   exec_raw_.configs = {starts};
 }
 
-Query RunLoop::window_query() const {
+Query RunLoop::window_query(const std::vector<std::int32_t>& active, const Grid& grid, int length) {
   Query q;
-  q.agents = agents_;
-  q.starts = pos_;
-  q.goals = goal_;
   q.seed = seed_ + std::uint64_t(plan_time_);
   q.horizon = options_.window;
   q.start_time = double(plan_time_);
-  q.waited = waited_;
-  for (std::size_t i = 0; i < n_; ++i)
-    if (escape_until_[i] >= 0) q.waited[i] = 0;  // a detour yields
+  for (std::int32_t i : active) {
+    q.agents.push_back(agents_[i]);
+    q.starts.push_back(pos_[i]);
+    CellId g = goal_[i];
+    if (!grid.free(g)) {  // its errand is held by a broken-down agent (or closed): it waits
+      g = pos_[i];
+      stats_.blocked_waits += length;
+    }
+    q.goals.push_back(g);
+    q.waited.push_back(escape_until_[i] >= 0 ? 0 : waited_[i]);  // a detour yields
+  }
   return q;
 }
 
 // Where to cut the generator's window (replan_early), at most `commit`.
-int RunLoop::cut(const DiscretePlan& raw, int commit) const {
+int RunLoop::cut(const DiscretePlan& raw, int commit, const std::vector<std::int32_t>& active) const {
   if (options_.replan_early == ReplanEarly::Off) return commit;
   const bool waiting = board_.unassigned() > 0;
   for (int k = 1; k < commit; ++k)
-    for (std::size_t i = 0; i < n_; ++i) {
-      if (raw.configs[k][i] != goal_[i] || !board_.has_task(std::int32_t(i)) || lagging(i)) continue;
+    for (std::size_t j = 0; j < active.size(); ++j) {
+      const std::size_t i = std::size_t(active[j]);
+      if (raw.configs[k][j] != goal_[i] || !board_.has_task(std::int32_t(i)) || lagging(i)) continue;
       if (options_.replan_early == ReplanEarly::Goal) return k;
       if (waiting) return k;  // Assign: agent i may finish and take a waiting task
     }
   return commit;
+}
+
+// The pipeline plans the agents that can move; a broken-down agent is an
+// obstacle (its cell blocked) and stays where it is.
+PipelineResult RunLoop::plan_window(int length, const Deadline& deadline) {
+  std::vector<std::int32_t> active;
+  for (std::size_t i = 0; i < n_; ++i)
+    if (!broken_[i]) active.push_back(std::int32_t(i));
+  const bool all = active.size() == n_;
+  if (!all) {
+    planning_grid_ = grid_;
+    for (std::size_t i = 0; i < n_; ++i)
+      if (broken_[i]) planning_grid_.set_blocked(grid_.x_of(pos_[i]), grid_.y_of(pos_[i]), true);
+  }
+  const Grid& grid = all ? grid_ : planning_grid_;
+  PipelineResult sub;
+  if (active.empty()) {
+    sub.raw.configs.assign(std::size_t(length) + 1, Configuration{});
+    sub.status = Status::success();
+  } else {
+    sub = pipeline_.run_window(grid, window_query(active, grid, length), length, deadline,
+                               [&](const DiscretePlan& raw) { return cut(raw, length, active); });
+  }
+  if (all || !sub.status.ok()) return sub;
+  // Back to every agent: the broken-down ones stand still.
+  PipelineResult r = std::move(sub);
+  const int done = r.raw.steps();
+  std::vector<Configuration> configs(std::size_t(done) + 1, pos_);
+  std::vector<Trajectory> trajectories(n_);
+  for (std::size_t j = 0; j < active.size(); ++j) {
+    const std::size_t i = std::size_t(active[j]);
+    for (int k = 0; k <= done; ++k) configs[std::size_t(k)][i] = r.raw.configs[std::size_t(k)][j];
+    trajectories[i] = std::move(r.trajectories[j]);
+  }
+  for (std::size_t i = 0; i < n_; ++i)
+    if (broken_[i]) {
+      const Vec2 c = cell_centre(grid_, pos_[i]);
+      trajectories[i].waypoints = {{double(plan_time_), c.x(), c.y()}, {double(plan_time_ + done), c.x(), c.y()}};
+    }
+  r.raw.configs = std::move(configs);
+  r.trajectories = std::move(trajectories);
+  return r;
 }
 
 void RunLoop::count_window(const PipelineResult& r, double cpu_ms) {
@@ -119,14 +167,12 @@ Status RunLoop::plan(std::int64_t steps, const Deadline& deadline, bool& stop) {
   set_goals(plan_time_);
   // An agent still executing earlier windows is planned to wait where its
   // committed plan ends; it runs those waits at once when it gets there.
-  if (options_.hold_laggards)
-    for (std::size_t i = 0; i < n_; ++i)
-      if (lagging(i)) goal_[i] = pos_[i];
+  for (std::size_t i = 0; i < n_; ++i)
+    if ((options_.hold_laggards && lagging(i)) || broken_[i]) goal_[i] = pos_[i];
   const int every = delayed_since_plan_ && options_.replan_after_delay ? 1 : options_.replan_every;
   delayed_since_plan_ = false;
   const int length = int(std::min<std::int64_t>(every, steps - plan_time_));
-  PipelineResult r = pipeline_.run_window(grid_, window_query(), length, deadline,
-                                          [&](const DiscretePlan& raw) { return cut(raw, length); });
+  PipelineResult r = plan_window(length, deadline);
   if (!r.status.ok()) {
     if ((r.status.code == Code::Cancelled || r.status.code == Code::Timeout) && deadline.expired()) {
       stop = true;

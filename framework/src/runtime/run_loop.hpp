@@ -49,11 +49,18 @@ class RunLoop {
   void set_goals(std::int64_t step);
   CellId detour(std::size_t agent, std::int64_t step, const std::vector<std::uint8_t>& targeted);
   void park(std::size_t agent, CellId previous, std::vector<std::uint8_t>& targeted);
+  // run_events.cpp
+  Status apply_events(std::int64_t step);
+  Status apply(const FloorEvent& e, std::int64_t step);
+  void fail(std::size_t agent, std::int32_t duration, std::int64_t step);
   // run_loop.cpp
   bool time_to_plan(std::int64_t steps) const;
   Status plan(std::int64_t steps, const Deadline& deadline, bool& stop);
-  Query window_query() const;
-  int cut(const DiscretePlan& raw, int commit) const;
+  // The agents the pipeline plans (not broken down), the grid it plans on
+  // (broken-down agents' cells blocked) and their query.
+  Query window_query(const std::vector<std::int32_t>& active, const Grid& grid, int length);
+  int cut(const DiscretePlan& raw, int commit, const std::vector<std::int32_t>& active) const;
+  PipelineResult plan_window(int length, const Deadline& deadline);
   void count_window(const PipelineResult& r, double cpu_ms);
   void arrive(std::size_t agent, CellId cell, int& errands, int& tasks);
   // run_execute.cpp
@@ -120,6 +127,12 @@ class RunLoop {
   std::vector<std::int64_t> delayed_until_;
   std::vector<std::uint8_t> held_, go_, available_;
   std::vector<DelayEvent> delay_events_;
+  // Floor events: the file's (sorted by step) and how far they are applied;
+  // broken-down agents and until when (INT64_MAX: for good).
+  std::size_t next_event_ = 0;
+  std::vector<std::uint8_t> broken_;
+  std::vector<std::int64_t> broken_until_;
+  Grid planning_grid_;
   bool delayed_since_plan_ = false;
   // The executed window being made (since the last plan).
   std::int64_t exec_first_ = 0;

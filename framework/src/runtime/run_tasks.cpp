@@ -49,7 +49,7 @@ Status RunLoop::assign(std::int64_t step) {
     if (view.agent_of[j] >= 0) view.task_of[view.agent_of[j]] = std::int32_t(j);
   view.goals.assign(n_, kNoCell);
   for (std::size_t i = 0; i < n_; ++i) {
-    view.busy[i] = board_.busy(std::int32_t(i));
+    view.busy[i] = board_.busy(std::int32_t(i)) || broken_[i];  // a broken-down agent takes no task
     view.goals[i] = board_.goal(std::int32_t(i));
   }
   view.nearest_agent = [&](CellId cell, const std::function<bool(std::int32_t)>& eligible,

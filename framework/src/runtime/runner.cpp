@@ -1,6 +1,7 @@
 // Runner: checks what it is given, then hands the run to RunLoop.
 #include "taut/runtime/runner.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "run_loop.hpp"
@@ -45,7 +46,12 @@ Status Runner::run(const std::vector<Agent>& agents, const std::vector<CellId>& 
   if (steps < 0) return Status::error(Code::InputError, "runner: a negative number of steps");
   if (options_.max_lag < 0) return Status::error(Code::ConfigError, "runner: max_lag must be >= 0");
   DependencyExecutor builtin;
-  RunPlugs plugs{executor_ ? *executor_ : builtin, delays_, events_, [this] { return take_posted(); }};
+  std::vector<FloorEvent> events = events_;
+  std::stable_sort(events.begin(), events.end(),
+                   [](const FloorEvent& a, const FloorEvent& b) { return a.step < b.step; });
+  for (const FloorEvent& e : events)
+    if (e.step < 0) return Status::error(Code::InputError, "runner: a floor event at a negative step");
+  RunPlugs plugs{executor_ ? *executor_ : builtin, delays_, std::move(events), [this] { return take_posted(); }};
   RunLoop loop(pipeline_, grid_, source_, assigner_, options_, agents, starts, seed, observer, stats,
                std::move(plugs));
   return loop.run(steps, deadline);

@@ -37,6 +37,18 @@ void TaskBoard::arrive(std::int32_t agent, CellId cell, int& errands, int& tasks
   }
 }
 
+bool TaskBoard::drop(std::int32_t agent, Task& rest) {
+  const std::int64_t t = task_of_[agent];
+  if (t < 0) return false;
+  Entry& e = tasks_.at(t);
+  rest = Task{};
+  rest.release_step = e.task.release_step;
+  rest.errands.assign(e.task.errands.begin() + std::ptrdiff_t(e.next), e.task.errands.end());
+  task_of_[agent] = -1;
+  tasks_.erase(t);
+  return true;
+}
+
 void TaskBoard::compact() {
   std::size_t k = 0;
   for (std::int64_t id : order_) {

@@ -31,6 +31,9 @@ class TaskBoard {
   // Applies an assignment of the tasks unstarted() listed; returns how many
   // tasks changed agent (reassignments, not first assignments).
   std::int64_t apply(const std::vector<const Task*>& tasks, const std::vector<std::int32_t>& agents);
+  // Takes agent's task away (it broke down): what is left of it, its errands
+  // not reached yet, goes back as a new unstarted task. False if it had none.
+  bool drop(std::int32_t agent, Task& rest);
   // Agents whose task changed in the last apply() (to recompute goals).
   const std::vector<std::int32_t>& changed() const { return changed_; }
 

@@ -1,0 +1,92 @@
+// Not a test but a measurement, run by hand:
+//   unit_execution_bench_test --gtest_also_run_disabled_tests
+// Throughput and CPU per step on maps/warehouse-20-40-10-2-1.map under
+// random delays (each agent each step with probability p, for 1..10 steps),
+// for the execution policies of RunnerOptions, against the same seed without
+// delays.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "../common/run_helpers.hpp"
+#include "taut/core/validator.hpp"
+#include "taut/io/movingai.hpp"
+#include "taut/plugin/task_assigner.hpp"
+
+namespace taut {
+namespace {
+
+class Bernoulli : public DelaySource {
+ public:
+  Bernoulli(std::uint64_t seed, double p, int longest) : seed_(seed), p_(p), longest_(longest) {}
+  void delays_at(std::int64_t step, const std::vector<std::uint8_t>& available, std::vector<DelayEvent>& out) override {
+    for (std::size_t i = 0; i < available.size(); ++i) {
+      if (!available[i]) continue;
+      std::uint64_t h = (seed_ * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(step) * 0xBF58476D1CE4E5B9ull) ^
+                        (std::uint64_t(i) * 0x94D049BB133111EBull);
+      h ^= h >> 31;
+      h *= 0xD6E8FEB86659FD93ull;
+      h ^= h >> 32;
+      if (double(h % 1000000) / 1e6 < p_)
+        out.push_back({step, std::int32_t(i), std::int32_t(1 + (h >> 40) % std::uint64_t(longest_))});
+    }
+  }
+
+ private:
+  std::uint64_t seed_;
+  double p_;
+  int longest_;
+};
+
+struct Quiet : RunObserver {};
+
+TEST(ExecutionBench, DISABLED_WarehousePolicies) {
+  const int agents = std::getenv("AGENTS") ? std::atoi(std::getenv("AGENTS")) : 150;
+  const int steps = std::getenv("STEPS") ? std::atoi(std::getenv("STEPS")) : 500;
+  const double p = std::getenv("P") ? std::atof(std::getenv("P")) : 0.01;
+  const Grid grid = read_movingai_map("maps/warehouse-20-40-10-2-1.map");
+  std::vector<CellId> free;
+  for (CellId c = 0; c < CellId(grid.size()); ++c)
+    if (grid.free(c)) free.push_back(c);
+  std::vector<Agent> team;
+  std::vector<CellId> starts;
+  for (int i = 0; i < agents; ++i) {
+    team.push_back({i, 0.35});
+    starts.push_back(free[(std::size_t(i) * 7919) % free.size()]);
+  }
+  struct Policy {
+    const char* name;
+    bool delays, hold, replan;
+    int max_lag;
+  };
+  for (const Policy& pol : {Policy{"no delays", false, true, false, 10}, Policy{"hold laggards", true, true, false, 10},
+                            Policy{"hold laggards + replan after delay", true, true, true, 10},
+                            Policy{"plan laggards ahead, max_lag 10", true, false, false, 10},
+                            Policy{"plan laggards ahead, max_lag 1000", true, false, false, 1000}}) {
+    Pipeline pipe = Pipeline::from_string(test_support::pipeline_toml(8, true), "bench.toml", test_support::registry());
+    auto source = test_support::registry().create<TaskSource>("random");
+    source->configure(Params::from_toml("rate = 100.0\nerrands = 2\n"));
+    source->start({&grid, "", team.size(), 0});
+    auto assigner = test_support::registry().create<TaskAssigner>("greedy");
+    assigner->configure(Params());
+    RunnerOptions o;
+    o.hold_laggards = pol.hold;
+    o.replan_after_delay = pol.replan;
+    o.max_lag = pol.max_lag;
+    o.escape_steps = 10;
+    Bernoulli delays(1, p, 10);
+    Runner runner(pipe, grid, *source, *assigner, o);
+    if (pol.delays) runner.set_delays(&delays);
+    Quiet quiet;
+    RunStats s;
+    ASSERT_TRUE(runner.run(team, starts, steps, 0, Deadline::never(), quiet, s).ok());
+    std::printf("%-36s tasks/step %.3f  cpu ms/step %.2f  delays %lld  delayed %lld  dependency waits %lld  replans %lld\n",
+                pol.name, double(s.tasks_finished) / double(s.steps), s.cpu_ms / double(s.steps),
+                (long long)s.delay_events, (long long)s.delayed_agent_steps, (long long)s.dependency_waits,
+                (long long)s.replans);
+  }
+}
+
+}  // namespace
+}  // namespace taut
