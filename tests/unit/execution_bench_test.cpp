@@ -45,6 +45,8 @@ TEST(ExecutionBench, DISABLED_WarehousePolicies) {
   const int agents = std::getenv("AGENTS") ? std::atoi(std::getenv("AGENTS")) : 150;
   const int steps = std::getenv("STEPS") ? std::atoi(std::getenv("STEPS")) : 500;
   const double p = std::getenv("P") ? std::atof(std::getenv("P")) : 0.01;
+  const std::uint64_t seed = std::getenv("SEED") ? std::uint64_t(std::atoll(std::getenv("SEED"))) : 0;
+  const std::string only = std::getenv("ONLY") ? std::getenv("ONLY") : "";
   const Grid grid = read_movingai_map("maps/warehouse-20-40-10-2-1.map");
   std::vector<CellId> free;
   for (CellId c = 0; c < CellId(grid.size()); ++c)
@@ -53,7 +55,7 @@ TEST(ExecutionBench, DISABLED_WarehousePolicies) {
   std::vector<CellId> starts;
   for (int i = 0; i < agents; ++i) {
     team.push_back({i, 0.35});
-    starts.push_back(free[(std::size_t(i) * 7919) % free.size()]);
+    starts.push_back(free[(std::size_t(i) * 7919 + seed * 131) % free.size()]);
   }
   struct Policy {
     const char* name;
@@ -62,12 +64,15 @@ TEST(ExecutionBench, DISABLED_WarehousePolicies) {
   };
   for (const Policy& pol : {Policy{"no delays", false, true, false, 10}, Policy{"hold laggards", true, true, false, 10},
                             Policy{"hold laggards + replan after delay", true, true, true, 10},
+                            Policy{"Hold laggards, max_lag 100", true, true, false, 100},
+                            Policy{"Replan after delay, max_lag 100", true, true, true, 100},
                             Policy{"plan laggards ahead, max_lag 10", true, false, false, 10},
                             Policy{"plan laggards ahead, max_lag 1000", true, false, false, 1000}}) {
+    if (!only.empty() && only.find(pol.name[0]) == std::string::npos) continue;
     Pipeline pipe = Pipeline::from_string(test_support::pipeline_toml(8, true), "bench.toml", test_support::registry());
     auto source = test_support::registry().create<TaskSource>("random");
     source->configure(Params::from_toml("rate = 100.0\nerrands = 2\n"));
-    source->start({&grid, "", team.size(), 0});
+    source->start({&grid, "", team.size(), seed});
     auto assigner = test_support::registry().create<TaskAssigner>("greedy");
     assigner->configure(Params());
     RunnerOptions o;
@@ -75,12 +80,12 @@ TEST(ExecutionBench, DISABLED_WarehousePolicies) {
     o.replan_after_delay = pol.replan;
     o.max_lag = pol.max_lag;
     o.escape_steps = 10;
-    Bernoulli delays(1, p, 10);
+    Bernoulli delays(seed + 1, p, 10);
     Runner runner(pipe, grid, *source, *assigner, o);
     if (pol.delays) runner.set_delays(&delays);
     Quiet quiet;
     RunStats s;
-    ASSERT_TRUE(runner.run(team, starts, steps, 0, Deadline::never(), quiet, s).ok());
+    ASSERT_TRUE(runner.run(team, starts, steps, seed, Deadline::never(), quiet, s).ok());
     std::printf("%-36s tasks/step %.3f  cpu ms/step %.2f  delays %lld  delayed %lld  dependency waits %lld  replans %lld\n",
                 pol.name, double(s.tasks_finished) / double(s.steps), s.cpu_ms / double(s.steps),
                 (long long)s.delay_events, (long long)s.delayed_agent_steps, (long long)s.dependency_waits,

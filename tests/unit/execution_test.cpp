@@ -7,11 +7,13 @@
 #include <cstdint>
 #include <map>
 
+#include "../common/io_helpers.hpp"
 #include "../common/run_helpers.hpp"
 #include "taut/core/validator.hpp"
 #include "taut/io/movingai.hpp"
 #include "taut/plugin/task_assigner.hpp"
 #include "taut/runtime/dependency_executor.hpp"
+#include "taut/runtime/lifelong_config.hpp"
 #include "taut/runtime/runner.hpp"
 
 namespace taut {
@@ -412,6 +414,34 @@ TEST(Execution, ABreakdownOfAnAgentThatDoesNotExistIsAnInputError) {
   r.status = runner.run(r.agents, r.starts, 10, 0, Deadline::never(), r.rec, r.stats);
   EXPECT_EQ(r.status.code, Code::InputError);
   EXPECT_NE(r.status.message.find("line 7"), std::string::npos) << r.status.message;
+}
+
+}  // namespace
+}  // namespace taut
+
+namespace taut {
+namespace {
+
+TEST(Execution, RunnerKeysOfTheExecutionLayer) {
+  test_support::TempDir dir("taut_exec_keys");
+  auto config = [&](const std::string& runner) {
+    return dir.write("c.toml", "[runner]\n" + runner + "[tasks]\ntype = \"random\"\n[assigner]\ntype = \"greedy\"\n" +
+                                   test_support::pipeline_toml(8, false));
+  };
+  const LifelongConfig c =
+      load_lifelong_config(config("max_lag = 3\nhold_laggards = false\nreplan_after_delay = true\n"), registry());
+  EXPECT_EQ(c.runner.max_lag, 3);
+  EXPECT_FALSE(c.runner.hold_laggards);
+  EXPECT_TRUE(c.runner.replan_after_delay);
+  for (const char* bad : {"max_lag = -1\n", "max_lag = 4294967296\n"}) {
+    try {
+      load_lifelong_config(config(bad), registry());
+      ADD_FAILURE() << bad;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), Code::ConfigError) << bad;
+      EXPECT_NE(std::string(e.what()).find("max_lag"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -40,6 +40,11 @@ RunnerOptions read_runner(const Params& p, std::int64_t& steps) {
   if (o.connectivity != 4 && o.connectivity != 8) p.fail("connectivity", "must be 4 or 8");
   o.table_cache_mb = p.get_double("table_cache_mb", o.table_cache_mb);
   if (!(o.table_cache_mb > 0.0)) p.fail("table_cache_mb", "must be > 0");
+  const std::int64_t lag = p.get_int("max_lag", o.max_lag);
+  if (lag < 0 || lag > 1000000) p.fail("max_lag", "must be 0..1000000 (steps)");
+  o.max_lag = int(lag);
+  o.hold_laggards = p.get_bool("hold_laggards", o.hold_laggards);
+  o.replan_after_delay = p.get_bool("replan_after_delay", o.replan_after_delay);
   (void)p.get_string("problem", "");  // read by lifelong_default_problem()
   steps = p.get_int("steps", steps);
   if (steps < 1) p.fail("steps", "must be >= 1");

@@ -24,6 +24,15 @@
 // starts from the committed plan's end, so it never undoes a step a lagging
 // agent is bound to.
 //
+// Floor events (set_events, post): a breakdown (FloorEvent::Fail) takes the
+// agent out of planning at once; it runs the steps it is committed to (at
+// most a window: the others' committed steps are ordered around them) and
+// then stands, an obstacle, on the cell where they end (its cell is blocked
+// in the grid the pipeline plans on) until it recovers; the errands of its
+// task not reached yet go back to the pool as a task. Agents whose errand a
+// broken-down agent holds wait for it (blocked_waits). Map changes (Block,
+// Unblock) are refused with InputError: the runner does not apply them yet.
+//
 // What is observed, written, validated and counted is what was executed:
 // executed windows (the wall steps between two plans) pass the exact
 // validator before they are handed to the observer; a task counts as
@@ -170,10 +179,9 @@ class TAUT_API Runner {
   Status run(const std::vector<Agent>& agents, const std::vector<CellId>& starts, std::int64_t steps,
              std::uint64_t seed, const Deadline& deadline, RunObserver& observer, RunStats& stats);
 
+ private:
   // Inside the run: takes the events posted so far.
   std::vector<FloorEvent> take_posted();
-
- private:
   Pipeline& pipeline_;
   const Grid& grid_;
   TaskSource& source_;
