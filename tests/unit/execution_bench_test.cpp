@@ -13,6 +13,7 @@
 #include "taut/core/validator.hpp"
 #include "taut/io/movingai.hpp"
 #include "taut/plugin/task_assigner.hpp"
+#include "taut/runtime/dependency_executor.hpp"
 
 namespace taut {
 namespace {
@@ -61,13 +62,15 @@ TEST(ExecutionBench, DISABLED_WarehousePolicies) {
     const char* name;
     bool delays, hold, replan;
     int max_lag;
+    bool unsafe = false;
   };
   for (const Policy& pol : {Policy{"no delays", false, true, false, 10}, Policy{"hold laggards", true, true, false, 10},
                             Policy{"hold laggards + replan after delay", true, true, true, 10},
                             Policy{"Hold laggards, max_lag 100", true, true, false, 100},
                             Policy{"Replan after delay, max_lag 100", true, true, true, 100},
                             Policy{"plan laggards ahead, max_lag 10", true, false, false, 10},
-                            Policy{"plan laggards ahead, max_lag 1000", true, false, false, 1000}}) {
+                            Policy{"plan laggards ahead, max_lag 1000", true, false, false, 1000},
+                            Policy{"Unsafe: no dependencies, max_lag 100", true, true, false, 100, true}}) {
     if (!only.empty() && only.find(pol.name[0]) == std::string::npos) continue;
     Pipeline pipe = Pipeline::from_string(test_support::pipeline_toml(8, true), "bench.toml", test_support::registry());
     auto source = test_support::registry().create<TaskSource>("random");
@@ -81,7 +84,10 @@ TEST(ExecutionBench, DISABLED_WarehousePolicies) {
     o.max_lag = pol.max_lag;
     o.escape_steps = 10;
     Bernoulli delays(seed + 1, p, 10);
+    o.check_executed = !pol.unsafe;
     Runner runner(pipe, grid, *source, *assigner, o);
+    DependencyExecutor unsafe(false);
+    if (pol.unsafe) runner.set_executor(&unsafe);
     if (pol.delays) runner.set_delays(&delays);
     Quiet quiet;
     RunStats s;

@@ -135,6 +135,21 @@ TEST(Runner, TasksArrivingAtSteps0_7_13AreAllServed) {
   }
 }
 
+TEST(Runner, AnErrandUnderTheAgentWhenAssignedCounts) {
+  // The agent stands on its task's first errand when it gets the task; a
+  // task of one such errand is finished at once. Both count, at step 0.
+  Fleet r = rooms({{0, 0}, {13, 4}});
+  ScriptedSource source({task(r.grid, 0, {{0, 0}, {4, 0}}), task(r.grid, 0, {{13, 4}})});
+  run(r, source, RunnerOptions{}, 20);
+  ASSERT_TRUE(r.status.ok()) << r.status.describe();
+  EXPECT_EQ(r.stats.errands_finished, 3);
+  EXPECT_EQ(r.stats.tasks_finished, 2);
+  ASSERT_FALSE(r.rec.steps.empty());
+  EXPECT_EQ(r.rec.steps[0].tasks_finished, 1);
+  EXPECT_EQ(r.rec.steps[0].errands_finished, 2);
+  EXPECT_EQ(r.rec.steps[0].idle, 1) << "agent 1 finished its task; agent 0 is on its way";
+}
+
 TEST(Runner, ErrandsAreVisitedInOrder) {
   // The agent passes the last errand (7, 0) on its way to the first (13, 0):
   // the task ends only after it comes back.

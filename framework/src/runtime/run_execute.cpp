@@ -51,8 +51,10 @@ void RunLoop::commit(const PipelineResult& r) {
     }
     for (std::size_t i = 0; i < n_; ++i) {
       PlannedStep& p = queue_[i][queue_[i].size() - std::size_t(done - k + 1)];
+      const int before = p.tasks;  // the first step holds the assignment's credits already
       arrive(i, pos_[i], p.errands, p.tasks);
-      unexecuted_tasks_ += std::size_t(p.tasks);
+      unexecuted_tasks_ += std::size_t(p.tasks - before);
+      owed_[i] += p.tasks - before;
     }
   }
   plan_time_ += done;
@@ -125,6 +127,7 @@ Status RunLoop::execute_step(std::int64_t step) {
       cell_[i] = p.cell;
       rec.errands_finished += p.errands;
       rec.tasks_finished += p.tasks;
+      owed_[i] -= p.tasks;
       ++progress_[i];
       queue_[i].pop_front();
     }
@@ -136,7 +139,7 @@ Status RunLoop::execute_step(std::int64_t step) {
   stats_.errands_finished += rec.errands_finished;
   finished_since_release_ += std::size_t(rec.tasks_finished);
   for (std::size_t i = 0; i < n_; ++i) {
-    rec.idle += !board_.has_task(std::int32_t(i));
+    rec.idle += !board_.has_task(std::int32_t(i)) && owed_[i] == 0;  // as executed
     rec.stalled += stalled_[i];
   }
   if (Status st = release(step + 1); !st.ok()) return st;

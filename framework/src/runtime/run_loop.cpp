@@ -30,7 +30,7 @@ RunLoop::RunLoop(Pipeline& pipeline, const Grid& grid, TaskSource& source, TaskA
       distances_(grid, o.connectivity, std::size_t(o.table_cache_mb * 1048576.0)), parking_(grid),
       pos_(starts), occupant_(grid.size(), -1), goal_(n_, kNoCell), task_goal_(n_, kNoCell), waited_(n_, 0),
       best_(n_, 0.0f), since_progress_(n_, 0), stalled_(n_, 0), escape_until_(n_, -1), next_escape_(n_, 0),
-      credit_errands_(n_, 0), credit_tasks_(n_, 0), queue_(n_), progress_(n_, 0), cell_(starts),
+      credit_errands_(n_, 0), credit_tasks_(n_, 0), owed_(n_, 0), queue_(n_), progress_(n_, 0), cell_(starts),
       delayed_until_(n_, 0), broken_(n_, 0), broken_until_(n_, 0), exec_(n_) {
   for (std::size_t i = 0; i < n_; ++i) {
     occupant_[starts[i]] = std::int32_t(i);

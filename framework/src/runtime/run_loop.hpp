@@ -110,7 +110,6 @@ class RunLoop {
   std::vector<std::int32_t> next_escape_;   // since_progress that allows the next detour
   std::vector<CellId> needed_;              // cells counted in parking_
   bool need_assign_ = true;
-  int pending_errands_ = 0, pending_tasks_ = 0;
   std::size_t finished_since_release_ = 0;
 
   // Plan time: the committed plan ends at plan_time_, with every agent on
@@ -119,6 +118,7 @@ class RunLoop {
   std::int64_t plan_time_ = 0;
   std::vector<int> credit_errands_, credit_tasks_;
   std::size_t unexecuted_tasks_ = 0;  // finished in the plan, not yet executed
+  std::vector<int> owed_;             // the same, per agent
   // Wall time: each agent's committed steps not executed, the plan time it
   // has reached, where it is, and until when it is delayed.
   std::vector<std::deque<PlannedStep>> queue_;

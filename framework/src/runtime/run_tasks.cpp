@@ -79,7 +79,13 @@ Status RunLoop::assign(std::int64_t step) {
   }
   stats_.reassignments += board_.apply(view.tasks, agent_of);
   // An agent may stand on its new task's first errand already.
-  for (std::int32_t a : board_.changed()) board_.arrive(a, pos_[a], pending_errands_, pending_tasks_);
+  // Credited to its next committed step.
+  for (std::int32_t a : board_.changed()) {
+    const int before = credit_tasks_[a];
+    board_.arrive(a, pos_[a], credit_errands_[a], credit_tasks_[a]);
+    unexecuted_tasks_ += std::size_t(credit_tasks_[a] - before);
+    owed_[a] += credit_tasks_[a] - before;
+  }
   need_assign_ = false;
   return Status::success();
 }

@@ -77,8 +77,10 @@ struct RunnerOptions {
   bool escape_detour = true;
   int connectivity = 8;            // of the runner's own distances (assignment, parking)
   // Execution: no new window while an agent lags more than this many steps
-  // behind the committed plan's end (>= 0).
-  int max_lag = 10;
+  // behind the committed plan's end (>= 0); the others hold meanwhile. It
+  // bounds the steps queued per agent; set it above the longest delay (a
+  // lag is a delay plus at most a window when hold_laggards is on).
+  int max_lag = 100;
   // An agent still executing earlier windows when a window is planned is
   // planned to wait where its committed plan ends (and catches up by running
   // those waits at once); false: it is planned towards its goal like the
