@@ -201,8 +201,9 @@ TEST(Execution, WithoutDependenciesTheSameDelayMakesTheFollowerOverlap) {
 }
 
 
-Trial ring(std::uint64_t seed, Executor* executor, bool check, double p) {
-  Trial r = fleet(kRing, {{0, 0}, {1, 0}, {2, 0}, {4, 0}, {5, 0}, {6, 1}, {6, 3}, {4, 3}, {3, 3}, {1, 3}, {0, 2}});
+Trial ring(std::uint64_t seed, Executor* executor, bool check, double p, double radius = 0.35) {
+  Trial r = fleet(kRing, {{0, 0}, {1, 0}, {2, 0}, {4, 0}, {5, 0}, {6, 1}, {6, 3}, {4, 3}, {3, 3}, {1, 3}, {0, 2}},
+                  radius);
   auto source = registry().create<TaskSource>("random");
   source->configure(Params::from_toml("rate = 1.0\nerrands = 1\n"));
   source->start({&r.grid, "", r.agents.size(), seed});
@@ -230,6 +231,25 @@ TEST(Execution, RingUnderRandomDelaysNeverDeadlocksOrOverlaps) {
   EXPECT_GT(delays, 1000);
   EXPECT_GT(waits, 1000);
   EXPECT_GT(finished, 1000);
+}
+
+TEST(Execution, DependenciesHoldForSmallAndLargeRadii) {
+  // Diagonal moves and corners matter most for large disks, small ones
+  // pass closest: every radius keeps the executed motion valid.
+  for (double radius : {0.05, 0.2, 0.45, 0.499}) {
+    std::int64_t finished = 0, waits = 0;
+    for (std::uint64_t seed = 0; seed < 60; ++seed) {
+      Watched executor;
+      Trial r = ring(seed, &executor, false, 0.15, radius);
+      ASSERT_TRUE(r.status.ok()) << "radius " << radius << " seed " << seed << ": " << r.status.describe();
+      ASSERT_EQ(executor.deadlocks, 0) << "radius " << radius << " seed " << seed;
+      ASSERT_TRUE(r.executed_valid()) << "radius " << radius << " seed " << seed;
+      finished += r.stats.tasks_finished;
+      waits += r.stats.dependency_waits;
+    }
+    EXPECT_GT(finished, 60) << "radius " << radius;
+    EXPECT_GT(waits, 60) << "radius " << radius;
+  }
 }
 
 TEST(Execution, RingWithoutDependenciesOverlaps) {
