@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <map>
+#include <thread>
 
 #include "../common/io_helpers.hpp"
 #include "../common/run_helpers.hpp"
@@ -416,6 +417,38 @@ TEST(Execution, AnAgentRejoinsWhenItRecovers) {
   bool back = false;
   for (const auto& p : r.rec.positions) back |= p[0] == r.grid.id(5, 3);
   EXPECT_TRUE(back);
+  EXPECT_TRUE(r.executed_valid());
+}
+
+// Posts a breakdown of agent 0 from another thread after step 1.
+struct Poster : Recorder {
+  Runner* runner = nullptr;
+  void on_step(const StepRecord& r) override {
+    Recorder::on_step(r);
+    if (r.step != 1) return;
+    FloorEvent fail;
+    fail.kind = FloorEvent::Kind::Fail;
+    fail.agent = 0;
+    std::thread([&] { runner->post(fail); }).join();
+  }
+};
+
+TEST(Execution, ABreakdownPostedDuringTheRunIsAppliedAtTheNextStep) {
+  Trial r = fleet(kYard, {{0, 0}, {0, 3}});
+  ScriptedSource source({{0, 0, {r.grid.id(10, 1)}}});
+  FirstFree assigner;
+  Pipeline p = Pipeline::from_string(test_support::pipeline_toml(8, true), "test.toml", registry());
+  Runner runner(p, r.grid, source, assigner, RunnerOptions{});
+  Poster poster;
+  poster.runner = &runner;
+  r.status = runner.run(r.agents, r.starts, 60, 0, Deadline::never(), poster, r.stats);
+  ASSERT_TRUE(r.status.ok()) << r.status.describe();
+  EXPECT_EQ(r.stats.breakdowns, 1);
+  EXPECT_EQ(r.stats.tasks_finished, 1);
+  bool reached = false;
+  for (const auto& q : poster.positions) reached |= q[1] == r.grid.id(10, 1);
+  EXPECT_TRUE(reached) << "agent 1 should serve the broken-down agent's task";
+  r.rec = poster;
   EXPECT_TRUE(r.executed_valid());
 }
 
