@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "../common/run_helpers.hpp"
+#include "../common/execution_helpers.hpp"
 #include "taut/core/validator.hpp"
 #include "taut/io/movingai.hpp"
 #include "taut/plugin/task_assigner.hpp"
@@ -17,28 +17,6 @@
 
 namespace taut {
 namespace {
-
-class Bernoulli : public DelaySource {
- public:
-  Bernoulli(std::uint64_t seed, double p, int longest) : seed_(seed), p_(p), longest_(longest) {}
-  void delays_at(std::int64_t step, const std::vector<std::uint8_t>& available, std::vector<DelayEvent>& out) override {
-    for (std::size_t i = 0; i < available.size(); ++i) {
-      if (!available[i]) continue;
-      std::uint64_t h = (seed_ * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(step) * 0xBF58476D1CE4E5B9ull) ^
-                        (std::uint64_t(i) * 0x94D049BB133111EBull);
-      h ^= h >> 31;
-      h *= 0xD6E8FEB86659FD93ull;
-      h ^= h >> 32;
-      if (double(h % 1000000) / 1e6 < p_)
-        out.push_back({step, std::int32_t(i), std::int32_t(1 + (h >> 40) % std::uint64_t(longest_))});
-    }
-  }
-
- private:
-  std::uint64_t seed_;
-  double p_;
-  int longest_;
-};
 
 struct Quiet : RunObserver {};
 
@@ -83,7 +61,7 @@ TEST(ExecutionBench, DISABLED_WarehousePolicies) {
     o.replan_after_delay = pol.replan;
     o.max_lag = pol.max_lag;
     o.escape_steps = 10;
-    Bernoulli delays(seed + 1, p, 10);
+    test_support::RandomDelays delays(seed + 1, p, 10);
     o.check_executed = !pol.unsafe;
     Runner runner(pipe, grid, *source, *assigner, o);
     DependencyExecutor unsafe(false);
