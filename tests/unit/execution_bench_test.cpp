@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
 
 #include "../common/execution_helpers.hpp"
@@ -75,6 +76,63 @@ TEST(ExecutionBench, DISABLED_WarehousePolicies) {
                 (long long)s.delay_events, (long long)s.delayed_agent_steps, (long long)s.dependency_waits,
                 (long long)s.replans);
   }
+}
+
+}  // namespace
+}  // namespace taut
+
+namespace taut {
+namespace {
+
+// The CPU of the window planned right after a breakdown (the planning grid
+// changes: the generator's tables are rebuilt) against the run's median.
+struct CpuSteps : RunObserver {
+  std::vector<double> cpu;
+  void on_step(const StepRecord& r) override { cpu.push_back(r.cpu_ms); }
+};
+
+TEST(ExecutionBench, DISABLED_BreakdownWindowCost) {
+  const int agents = std::getenv("AGENTS") ? std::atoi(std::getenv("AGENTS")) : 150;
+  const Grid grid = read_movingai_map("maps/warehouse-20-40-10-2-1.map");
+  std::vector<CellId> free;
+  for (CellId c = 0; c < CellId(grid.size()); ++c)
+    if (grid.free(c)) free.push_back(c);
+  std::vector<Agent> team;
+  std::vector<CellId> starts;
+  for (int i = 0; i < agents; ++i) {
+    team.push_back({i, 0.35});
+    starts.push_back(free[(std::size_t(i) * 7919) % free.size()]);
+  }
+  Pipeline pipe = Pipeline::from_string(test_support::pipeline_toml(8, true), "bench.toml", test_support::registry());
+  auto source = test_support::registry().create<TaskSource>("random");
+  source->configure(Params::from_toml("rate = 100.0\nerrands = 2\n"));
+  source->start({&grid, "", team.size(), 0});
+  auto assigner = test_support::registry().create<TaskAssigner>("greedy");
+  assigner->configure(Params());
+  RunnerOptions o;
+  o.escape_steps = 10;
+  o.replan_early = ReplanEarly::Off;  // a window every 5 steps: steps 100, 105, ... plan
+  Runner runner(pipe, grid, *source, *assigner, o);
+  FloorEvent fail;
+  fail.kind = FloorEvent::Kind::Fail;
+  fail.step = 98;
+  fail.agent = 0;
+  fail.duration = 50;  // down 98..148: the planning grid changes at the windows of steps 100 and 150
+  runner.set_events({fail});
+  CpuSteps steps;
+  RunStats s;
+  ASSERT_TRUE(runner.run(team, starts, 300, 0, Deadline::never(), steps, s).ok());
+  std::vector<double> window;  // the CPU of each window (the step that plans it)
+  for (std::size_t k = 0; k < steps.cpu.size(); k += 5) {
+    double sum = 0;
+    for (std::size_t j = k; j < k + 5 && j < steps.cpu.size(); ++j) sum += steps.cpu[j];
+    window.push_back(sum);
+  }
+  std::vector<double> sorted = window;
+  std::sort(sorted.begin(), sorted.end());
+  std::printf("window CPU ms: median %.2f, at the breakdown (step 100) %.2f, at the recovery (step 150) %.2f, "
+              "the window after (105) %.2f\n",
+              sorted[sorted.size() / 2], window[20], window[30], window[21]);
 }
 
 }  // namespace
