@@ -48,6 +48,11 @@ RunnerOptions read_runner(const Params& p, std::int64_t& steps) {
   o.table_cache_mb = p.get_double("table_cache_mb", o.table_cache_mb);
   if (!(o.table_cache_mb > 0.0 && o.table_cache_mb <= L::kMaxTableCacheMb))
     p.fail("table_cache_mb", "must be in (0, " + std::to_string(std::int64_t(L::kMaxTableCacheMb)) + "] (MB)");
+  const std::int64_t lag = p.get_int("max_lag", o.max_lag);
+  if (lag < 0 || lag > 1000000) p.fail("max_lag", "must be 0..1000000 (steps)");
+  o.max_lag = int(lag);
+  o.hold_laggards = p.get_bool("hold_laggards", o.hold_laggards);
+  o.replan_after_delay = p.get_bool("replan_after_delay", o.replan_after_delay);
   (void)p.get_string("problem", "");  // read by lifelong_default_problem()
   steps = p.get_int("steps", steps);
   if (steps < 1 || steps > L::kMaxSteps)

@@ -25,11 +25,15 @@ class TaskBoard {
   std::size_t open() const { return tasks_.size(); }
   std::size_t unassigned() const { return unassigned_; }
 
-  // Tasks not started yet, oldest first, and their agents (or -1).
-  void unstarted(std::vector<const Task*>& tasks, std::vector<std::int32_t>& agents) const;
+  // Tasks not started yet, oldest first, and their agents (or -1). Not
+  // const: it first drops the ids of tasks started or finished since.
+  void unstarted(std::vector<const Task*>& tasks, std::vector<std::int32_t>& agents);
   // Applies an assignment of the tasks unstarted() listed; returns how many
   // tasks changed agent (reassignments, not first assignments).
   std::int64_t apply(const std::vector<const Task*>& tasks, const std::vector<std::int32_t>& agents);
+  // Takes agent's task away (it broke down): what is left of it, its errands
+  // not reached yet, goes back as a new unstarted task. False if it had none.
+  bool drop(std::int32_t agent, Task& rest);
   // Agents whose task changed in the last apply() (to recompute goals).
   const std::vector<std::int32_t>& changed() const { return changed_; }
 

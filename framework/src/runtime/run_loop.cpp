@@ -1,0 +1,217 @@
+// The receding-horizon loop in plan time: assign, set goals, plan and commit
+// a window from the committed plan's end; in wall time, execute a step.
+#include "run_loop.hpp"
+
+#include <algorithm>
+#include <ctime>
+#include <string>
+
+namespace taut {
+
+double cpu_now_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
+namespace {
+
+Status stopped(Code code, std::int64_t step) {
+  return Status::error(code, "stopped after " + std::to_string(step) + " steps");
+}
+
+}  // namespace
+
+RunLoop::RunLoop(Pipeline& pipeline, const Grid& grid, TaskSource& source, TaskAssigner& assigner,
+                 const RunnerOptions& o, const std::vector<Agent>& agents, const std::vector<CellId>& starts,
+                 std::uint64_t seed, RunObserver& observer, RunStats& stats, RunPlugs plugs)
+    : pipeline_(pipeline), grid_(grid), source_(source), assigner_(assigner), options_(o), agents_(agents),
+      seed_(seed), observer_(observer), stats_(stats), plugs_(std::move(plugs)), n_(agents.size()), board_(n_),
+      distances_(grid, o.connectivity, std::size_t(o.table_cache_mb * 1048576.0)), parking_(grid),
+      pos_(starts), occupant_(grid.size(), -1), goal_(n_, kNoCell), task_goal_(n_, kNoCell), waited_(n_, 0),
+      best_(n_, 0.0f), since_progress_(n_, 0), stalled_(n_, 0), escape_until_(n_, -1), next_escape_(n_, 0),
+      credit_errands_(n_, 0), credit_tasks_(n_, 0), owed_(n_, 0), queue_(n_), progress_(n_, 0), cell_(starts),
+      delayed_until_(n_, 0), broken_(n_, 0), broken_until_(n_, 0), exec_(n_) {
+  for (std::size_t i = 0; i < n_; ++i) {
+    occupant_[starts[i]] = std::int32_t(i);
+    radii_.push_back(agents[i].radius);
+    const Vec2 c = cell_centre(grid, starts[i]);
+    exec_[i].waypoints = {{0.0, c.x(), c.y()}};
+  }
+  exec_raw_.configs = {starts};
+}
+
+Query RunLoop::window_query(const std::vector<std::int32_t>& active, const Grid& grid, int length) {
+  Query q;
+  q.seed = seed_ + std::uint64_t(plan_time_);
+  q.horizon = options_.window;
+  q.start_time = double(plan_time_);
+  for (std::int32_t i : active) {
+    q.agents.push_back(agents_[i]);
+    q.starts.push_back(pos_[i]);
+    CellId g = goal_[i];
+    if (!grid.free(g)) {  // its errand is held by a broken-down agent (or closed): it waits
+      g = pos_[i];
+      stats_.blocked_waits += length;
+    }
+    q.goals.push_back(g);
+    q.waited.push_back(escape_until_[i] >= 0 ? 0 : waited_[i]);  // a detour yields
+  }
+  return q;
+}
+
+// Where to cut the generator's window (replan_early), at most `commit`.
+int RunLoop::cut(const DiscretePlan& raw, int commit, const std::vector<std::int32_t>& active) const {
+  if (options_.replan_early == ReplanEarly::Off) return commit;
+  const bool waiting = board_.unassigned() > 0;
+  for (int k = 1; k < commit; ++k)
+    for (std::size_t j = 0; j < active.size(); ++j) {
+      const std::size_t i = std::size_t(active[j]);
+      if (raw.configs[k][j] != goal_[i] || !board_.has_task(std::int32_t(i)) || lagging(i)) continue;
+      if (options_.replan_early == ReplanEarly::Goal) return k;
+      if (waiting) return k;  // Assign: agent i may finish and take a waiting task
+    }
+  return commit;
+}
+
+// The pipeline plans the agents that can move; a broken-down agent is an
+// obstacle (its cell blocked) and stays where it is.
+PipelineResult RunLoop::plan_window(int length, const Deadline& deadline) {
+  std::vector<std::int32_t> active;
+  for (std::size_t i = 0; i < n_; ++i)
+    if (!broken_[i]) active.push_back(std::int32_t(i));
+  const bool all = active.size() == n_;
+  if (!all) {
+    planning_grid_ = grid_;
+    for (std::size_t i = 0; i < n_; ++i)
+      if (broken_[i]) planning_grid_.set_blocked(grid_.x_of(pos_[i]), grid_.y_of(pos_[i]), true);
+  }
+  const Grid& grid = all ? grid_ : planning_grid_;
+  PipelineResult sub;
+  if (active.empty()) {
+    sub.raw.configs.assign(std::size_t(length) + 1, Configuration{});
+    sub.status = Status::success();
+  } else {
+    sub = pipeline_.run_window(grid, window_query(active, grid, length), length, deadline,
+                               [&](const DiscretePlan& raw) { return cut(raw, length, active); });
+  }
+  if (all || !sub.status.ok()) return sub;
+  // Back to every agent: the broken-down ones stand still.
+  PipelineResult r = std::move(sub);
+  const int done = r.raw.steps();
+  std::vector<Configuration> configs(std::size_t(done) + 1, pos_);
+  std::vector<Trajectory> trajectories(n_);
+  for (std::size_t j = 0; j < active.size(); ++j) {
+    const std::size_t i = std::size_t(active[j]);
+    for (int k = 0; k <= done; ++k) configs[std::size_t(k)][i] = r.raw.configs[std::size_t(k)][j];
+    trajectories[i] = std::move(r.trajectories[j]);
+  }
+  for (std::size_t i = 0; i < n_; ++i)
+    if (broken_[i]) {
+      const Vec2 c = cell_centre(grid_, pos_[i]);
+      trajectories[i].waypoints = {{double(plan_time_), c.x(), c.y()}, {double(plan_time_ + done), c.x(), c.y()}};
+    }
+  r.raw.configs = std::move(configs);
+  r.trajectories = std::move(trajectories);
+  return r;
+}
+
+void RunLoop::count_window(const PipelineResult& r, double cpu_ms) {
+  stats_.cpu_ms += cpu_ms;
+  ++stats_.replans;
+  stats_.planning_ms += r.total_ms;
+  for (const StageTiming& t : r.timings) stats_.stage_ms[t.stage] += t.ms;
+  for (const auto& [k, v] : r.stats) stats_.stage_totals[k] += v;
+  const int done = r.raw.steps();
+  spread_ms_ = r.total_ms / done;
+  spread_cpu_ = cpu_ms / done;
+  spread_left_ = done;
+  exec_planning_ms_ += r.total_ms;
+  last_timings_ = r.timings;
+}
+
+// Agent `i` stands on `cell` after a step of the plan: errands, progress and
+// stalls, in plan time.
+void RunLoop::arrive(std::size_t i, CellId c, int& errands, int& tasks) {
+  occupant_[c] = std::int32_t(i);
+  const bool had = board_.has_task(std::int32_t(i));
+  board_.arrive(std::int32_t(i), c, errands, tasks);
+  if (had && !board_.has_task(std::int32_t(i))) need_assign_ = true;
+  if (!had) return;
+  ++waited_[i];
+  const float h = octile(grid_, c, task_goal_[i]);
+  if (h < best_[i] - 1e-6f) {
+    best_[i] = h;
+    since_progress_[i] = 0;
+    stalled_[i] = 0;
+  } else if (++since_progress_[i] >= options_.stall_steps && !stalled_[i]) {
+    stalled_[i] = 1;
+    ++stats_.stalls;
+  }
+}
+
+// Some agent has executed every committed step, and none lags too far.
+bool RunLoop::time_to_plan(std::int64_t steps) const {
+  if (plan_time_ >= steps) return false;
+  if (n_ == 0) return true;
+  const auto [lo, hi] = std::minmax_element(progress_.begin(), progress_.end());
+  return *hi == plan_time_ && plan_time_ - *lo <= options_.max_lag;
+}
+
+// Plans and commits the next window from the committed plan's end. `stop`:
+// the deadline passed while planning (status says so).
+Status RunLoop::plan(std::int64_t steps, const Deadline& deadline, bool& stop) {
+  const double cpu0 = cpu_now_ms();
+  if (need_assign_)
+    if (Status st = assign(plan_time_); !st.ok()) return st;
+  set_goals(plan_time_);
+  // An agent still executing earlier windows is planned to wait where its
+  // committed plan ends; it runs those waits at once when it gets there.
+  for (std::size_t i = 0; i < n_; ++i)
+    if ((options_.hold_laggards && lagging(i)) || broken_[i]) goal_[i] = pos_[i];
+  const int every = delayed_since_plan_ && options_.replan_after_delay ? 1 : options_.replan_every;
+  delayed_since_plan_ = false;
+  const int length = int(std::min<std::int64_t>(every, steps - plan_time_));
+  PipelineResult r = plan_window(length, deadline);
+  if (!r.status.ok()) {
+    if ((r.status.code == Code::Cancelled || r.status.code == Code::Timeout) && deadline.expired()) {
+      stop = true;
+      return Status::error(r.status.code, r.status.message);
+    }
+    return r.status;
+  }
+  commit(r);
+  count_window(r, cpu_now_ms() - cpu0);
+  return Status::success();
+}
+
+Status RunLoop::run(std::int64_t steps, const Deadline& deadline) {
+  Status status = release(0);
+  if (!status.ok()) return status;
+  plugs_.executor.start(n_);
+  std::int64_t step = 0;
+  while (step < steps) {
+    if (deadline.expired()) {
+      status = stopped(deadline.cancelled() ? Code::Cancelled : Code::Timeout, step);
+      break;
+    }
+    if (time_to_plan(steps)) {
+      if (Status st = emit_window(step); !st.ok()) return st;
+      bool stop = false;
+      if (Status st = plan(steps, deadline, stop); !st.ok()) {
+        if (!stop) return st;
+        status = stopped(st.code, step);
+        break;
+      }
+    }
+    if (Status st = execute_step(step); !st.ok()) return st;
+    ++step;
+    stats_.steps = step;
+  }
+  if (Status st = emit_window(step); !st.ok()) return st;
+  stats_.runner_tables_built = std::int64_t(distances_.tables_built());
+  stats_.runner_tables_reused = std::int64_t(distances_.tables_reused());
+  return status;
+}
+
+}  // namespace taut
