@@ -14,6 +14,7 @@
 #include "interrupt.hpp"
 #include "map_flag.hpp"
 #include "plugin_path_option.hpp"
+#include "execution_flags.hpp"
 #include "path_clash.hpp"
 #include "run_report.hpp"
 #include "seed_option.hpp"
@@ -35,6 +36,7 @@ struct RunOptions {
   std::uint64_t seed = 0;
   bool quiet = false;
   std::vector<std::string> plugin_paths;
+  ExecutionFlags floor;  // delays and floor events
 };
 
 [[noreturn]] void fail(Code c, const std::string& m) { throw Error(c, m); }
@@ -165,7 +167,11 @@ int run_lifelong(const RunOptions& o) {
     if (problem_path.empty()) fail(Code::UsageError, "run: give --problem P.json or --map M.map");
   }
   std::optional<LorrProblem> lorr;
-  if (!problem_path.empty()) lorr = read_lorr_problem(problem_path);
+  if (!problem_path.empty()) {
+    lorr = read_lorr_problem(problem_path);
+    if (!o.quiet)
+      for (const std::string& note : lorr->notes) std::cerr << "taut: " << note << '\n';
+  }
   TaskChoice tasks = choose_tasks(o, lorr);
   LifelongConfig c = load_lifelong_config(config, registry, tasks.type);
   check_source_takes_flags(o, c.source_type, lorr.has_value());
@@ -201,8 +207,12 @@ int run_lifelong(const RunOptions& o) {
     for (CellId s : starts) h.starts.push_back(grid.cell(s));
     writer = std::make_unique<CompactPlanWriter>(compact, h);
   }
+  const Execution floor = make_execution(o.floor, lorr, grid, agents.size(), o.seed);
+  if (!o.quiet && !floor.said.empty()) std::cerr << "taut: " << floor.said << '\n';
   RunReport report(std::move(writer), o.csv, steps, o.quiet);
   Runner runner(c.pipeline, grid, *c.source, *c.assigner, c.runner);
+  runner.set_delays(floor.delays.get());
+  runner.set_events(floor.events);
   RunStats stats;
   const Deadline deadline(Deadline::Clock::time_point::max(), cancel);
   const Status st = runner.run(agents, starts, steps, o.seed, deadline, report, stats);
@@ -220,6 +230,22 @@ int run_lifelong(const RunOptions& o) {
     std::filesystem::remove(compact);
   }
   if (!o.quiet) std::cout << report.text(summary, stats) << '\n';
+  if (o.floor.compare_no_delays && !stopped) {
+    // The same seed, config and events without the delays: what they cost.
+    LifelongConfig again = load_lifelong_config(config, registry, tasks.type);
+    if (Status s2 = again.source->start(context); !s2.ok()) fail(s2.code, s2.message);
+    RunReport quiet(nullptr, "", steps, true);
+    Runner plain(again.pipeline, grid, *again.source, *again.assigner, again.runner);
+    plain.set_events(floor.events);
+    RunStats without;
+    const Status s3 = plain.run(agents, starts, steps, o.seed, deadline, quiet, without);
+    if (!s3.ok()) fail(s3.code, "the run without delays: " + s3.describe());
+    const double with_rate = double(stats.tasks_finished) / double(std::max<std::int64_t>(1, stats.steps));
+    const double plain_rate = double(without.tasks_finished) / double(std::max<std::int64_t>(1, without.steps));
+    std::cout << "without delays (same seed): " << plain_rate << " tasks per step, CPU ms per step "
+              << without.cpu_ms / double(std::max<std::int64_t>(1, without.steps)) << "; with them " << with_rate
+              << " (" << (plain_rate > 0.0 ? 100.0 * with_rate / plain_rate : 0.0) << " %)\n";
+  }
   if (stopped) return report_error(int(st.code), "run " + std::string(code_name(st.code)) + ": " + st.message +
                                                      (o.out.empty() ? "" : "; executed steps written"));
   return 0;
@@ -244,6 +270,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", o->out, "executed trajectories: .json (taut-plan) or any other name (compact form)");
   cmd->add_option("--csv", o->csv, "one row per step");
   add_plugin_path_option(cmd, o->plugin_paths);
+  add_execution_flags(cmd, o->floor);
   cmd->add_flag("--quiet,-q", o->quiet, "no progress and no summary");
   cmd->callback([o, &exit_code] { exit_code = run_lifelong(*o); });
 }

@@ -136,6 +136,12 @@ Stats RunReport::summary(const RunStats& s, std::size_t agents) const {
     if (auto it = s.stage_totals.find(k); it != s.stage_totals.end()) out[std::string("generator_") + k] = it->second;
   if (auto it = s.stage_totals.find("conflicts_found"); it != s.stage_totals.end()) out["conflicts_repaired"] = it->second;
   out["collisions"] = 0.0;  // every window validated before it was written
+  // What happened on the floor (executed, not planned).
+  out["delay_events"] = double(s.delay_events);
+  out["delayed_agent_steps"] = double(s.delayed_agent_steps);
+  out["dependency_waits"] = double(s.dependency_waits);
+  out["breakdowns"] = double(s.breakdowns);
+  out["blocked_waits"] = double(s.blocked_waits);
   out["idle_without_task_fraction"] = totals_.starved_fraction();
   // No collapse: tasks per step over the last 500 steps against the best
   // 500-step window.
@@ -179,6 +185,10 @@ std::string RunReport::text(const Stats& m, const RunStats& s) const {
      << static_cast<long long>(m.count("generator_distance_tables_reused") ? m.at("generator_distance_tables_reused")
                                                                             : 0.0)
      << ", runner " << s.runner_tables_built << "/" << s.runner_tables_reused << "\n";
+  if (s.delay_events > 0 || s.breakdowns > 0)
+    os << "floor: " << s.delay_events << " delays (" << s.delayed_agent_steps << " agent-steps held), "
+       << s.dependency_waits << " agent-steps waiting on others (dependencies), " << s.breakdowns
+       << " breakdowns, " << s.blocked_waits << " agent-steps waiting for an errand a broken-down agent holds\n";
   // Throughput capped by the task stream, not by the planner.
   if (m.at("idle_without_task_fraction") >= kTasksLimitFraction)
     os << "tasks were the limit: " << 100.0 * m.at("idle_without_task_fraction")
