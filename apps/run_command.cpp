@@ -36,18 +36,10 @@ struct RunOptions {
 // `extra` more starts, seeded, on free cells of the largest component not
 // used yet.
 void draw_starts(const Grid& grid, std::vector<CellId>& starts, int total, std::uint64_t seed) {
-  const std::vector<int> comp = connected_components(grid);
-  std::vector<std::size_t> size;
-  for (int l : comp)
-    if (l >= 0) {
-      if (size.size() <= std::size_t(l)) size.resize(std::size_t(l) + 1, 0);
-      ++size[std::size_t(l)];
-    }
-  const int largest = int(std::max_element(size.begin(), size.end()) - size.begin());
   std::unordered_set<CellId> used(starts.begin(), starts.end());
   std::vector<CellId> pool;
-  for (CellId c = 0; c < CellId(grid.size()); ++c)
-    if (comp[c] == largest && !used.count(c)) pool.push_back(c);
+  for (CellId c : largest_component(grid))
+    if (!used.count(c)) pool.push_back(c);
   if (pool.size() < std::size_t(total) - starts.size())
     fail(Code::InputError, "--agents " + std::to_string(total) + ": the map has room for only " +
                                std::to_string(starts.size() + pool.size()) + " agents");

@@ -79,6 +79,15 @@ class OctomapSliceSource : public GraphSource {
                  path, slice.grid.width(), slice.grid.height(), slice.grid.frame.resolution,
                  options.z_min, options.z_max, slice.counts.occupied, slice.counts.free,
                  slice.counts.unknown, slice.counts.inflated);
+      // A map with nowhere to stand is no map to plan on: say why, write nothing.
+      if (slice.grid.free_count() == 0)
+        return Status::error(
+            Code::InputError,
+            fmt::format("{}: no free cell in the band [{}, {}) m{}", path, options.z_min, options.z_max,
+                        slice.counts.inflated > 0
+                            ? fmt::format(" after inflating by {} m ({} cells blocked by inflation)",
+                                          options.inflate, slice.counts.inflated)
+                            : std::string()));
       out = std::move(slice.grid);
       return Status::success();
     } catch (const Error& e) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <functional>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -86,7 +87,7 @@ bool DistanceCache::reserve(const std::vector<CellId>& goals, std::size_t budget
                        ? fresh * moves_.tiles() * 64 * sizeof(std::uint16_t) +
                              std::min<std::size_t>(fresh, eager_threads) * moves_.size() *
                                  DistanceTable::kOpenBytesPerCell
-                       : fresh * moves_.size() * DistanceTable::kOpenBytesPerCell);
+                       : fresh * DistanceTable::fixed_bytes(moves_));
   if (needed > budget_bytes) return false;
   evict(budget_bytes - (needed - kept));
   return true;
@@ -131,7 +132,11 @@ Status DistanceCache::prefetch(const std::vector<CellId>& goals, const std::vect
     try {
       for (std::size_t k = next_task++; k < tasks && !stop.load(std::memory_order_relaxed);
            k = next_task++) {
-        if (before_search) before_search(table[k]->goal());
+        if (deadline.expired()) {  // also before small tables, which finish between checks
+          expired = true;
+          stop = true;
+          return;
+        }
         for (std::size_t p = first[k]; p < first[k + 1]; ++p) {
           if (!table[k]->settle_before(pairs[p].second, deadline)) {
             expired = true;
@@ -171,6 +176,31 @@ Status DistanceCache::prefetch(const std::vector<CellId>& goals, const std::vect
     return Status::error(deadline.cancelled() ? Code::Cancelled : Code::Timeout,
                          "deadline passed while building distance tables");
   return Status::success();
+}
+
+bool DistanceCache::relieve(std::size_t budget_bytes) {
+  if (bytes() <= budget_bytes) {
+    relieved_ = false;
+    return true;
+  }
+  if (relieved_) return false;  // reset last time, and past the budget again
+  evict(0);                     // every table of an earlier query
+  std::vector<std::pair<std::size_t, CellId>> in_use;  // (bytes, goal), biggest first
+  std::size_t total = 0;
+  for (const auto& [goal, s] : slots_) {
+    in_use.emplace_back(s.table->bytes(), goal);
+    total += in_use.back().first;
+  }
+  std::sort(in_use.begin(), in_use.end(), std::greater<>());
+  for (const auto& [held, goal] : in_use) {
+    if (total <= budget_bytes / 2) break;
+    DistanceTable& t = *slots_.at(goal).table;
+    t.reset();
+    total = total - held + t.bytes();
+    ++resets_;
+  }
+  relieved_ = true;
+  return true;
 }
 
 void DistanceCache::evict(std::size_t budget_bytes) {

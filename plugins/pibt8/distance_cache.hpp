@@ -5,8 +5,13 @@
 // ones are dropped once the cache grows past its byte budget. Tables are lazy
 // (distance_table.hpp): a query's tables are first searched, on several
 // threads, only as far as the agents' starts, then grow as PIBT asks.
+//
+// The budget is on what the tables hold, not on what they might: a query is
+// refused only when its tables, searched as far as the starts, do not fit.
+// Past the budget while planning, relieve() drops the tables of earlier
+// queries, then forgets the biggest of this query's searches (they are
+// searched again, to the same values, when next asked).
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -33,10 +38,11 @@ class DistanceCache {
   void begin_query() { ++epoch_; }
   // Makes room for the tables of `goals` within `budget_bytes`, dropping
   // tables not in use; false (nothing changed) if even then they cannot
-  // fit, with the bytes they would need in `needed`. With `eager_threads` > 0
-  // new tables are completed as they are built (prefetch's `complete`), on
-  // that many threads: each holds 2 bytes per cell, and only one open search
-  // per thread exists at a time.
+  // fit, with the bytes they would need in `needed`: the tables kept, and
+  // what a new table holds before it searches. With `eager_threads` > 0 new
+  // tables are completed as they are built (prefetch's `complete`), on that
+  // many threads: each holds 2 bytes per cell, and only one open search per
+  // thread exists at a time.
   bool reserve(const std::vector<CellId>& goals, std::size_t budget_bytes, std::size_t& needed,
                unsigned eager_threads = 0);
   // The table of `goal`, created (nothing expanded) if missing: `built`
@@ -52,12 +58,17 @@ class DistanceCache {
   // Drops least recently used tables not fetched in this query until at most
   // `budget_bytes` are held.
   void evict(std::size_t budget_bytes);
+  // Brings the tables back within `budget_bytes` when they hold more: drops
+  // tables of earlier queries, then resets this query's biggest searches
+  // until they hold at most half the budget. False when the budget cannot
+  // hold the working set: the tables had been reset on the previous call
+  // and have grown past it again since.
+  bool relieve(std::size_t budget_bytes);
+  // How many times relieve() has reset a table (tests, stats).
+  std::size_t resets() const { return resets_; }
 
   std::size_t tables() const { return held_; }
   std::size_t bytes() const;
-  // Fault injection for tests: called on a worker thread before it searches
-  // the table of a goal.
-  std::function<void(CellId)> before_search;
 
  private:
   struct Slot {
@@ -73,6 +84,8 @@ class DistanceCache {
   std::unordered_map<CellId, Slot> slots_;
   std::uint64_t epoch_ = 0;
   std::size_t held_ = 0;
+  std::size_t resets_ = 0;
+  bool relieved_ = false;  // the last relieve() call reset tables
 };
 
 }  // namespace taut::pibt8

@@ -98,6 +98,11 @@ class DistanceTable {
   // Expands everything (an eager table).
   void complete() const;
   bool is_complete() const { return complete_; }
+  // Forgets everything searched (its memory goes back to the pools): the
+  // next lookup searches again, to the same exact values.
+  void reset() { *this = DistanceTable(*moves_, goal_, pools_); }
+  // Bytes any table of `moves` holds before it searches (its tile index).
+  static std::size_t fixed_bytes(const GridMoves& moves) { return TileIndex(moves.tiles()).bytes(); }
   bool wide() const { return wide_; }
   std::size_t bytes() const;
   // Cells expanded so far (each once).

@@ -132,6 +132,12 @@ Status Lacam::search(const Configuration& starts, const LacamLimits& limits,
       break;
     }
     if (goal && limits.improve_until.expired()) break;
+    if (limits.relieve && !limits.relieve()) {
+      status = Status::error(Code::OutOfMemory,
+                             "the distance tables' working set does not fit in table_cache_mb (after " +
+                                 std::to_string(result.nodes) + " configurations)");
+      break;
+    }
     // LaCAM*'s restarts (lacam3): now and then search on from the starts.
     if (goal && (splitmix64(rng_) & 1023) == 0) open.push_back(root);
     if (limits.max_bytes > 0 && bytes() + open.size() * sizeof(HighNode*) > limits.max_bytes) {

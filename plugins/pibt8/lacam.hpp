@@ -29,6 +29,7 @@
 // over the configurations PIBT can generate.
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <vector>
 
 #include "pibt.hpp"
@@ -47,6 +48,9 @@ struct LacamLimits {
   // max_nodes, or max_bytes, or an exhausted search.
   bool anytime = false;
   Deadline improve_until = Deadline::never();
+  // Called before each configuration is expanded: keeps the distance tables
+  // within their budget; false stops the search with OutOfMemory.
+  std::function<bool()> relieve;
 };
 
 struct LacamResult {

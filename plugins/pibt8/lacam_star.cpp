@@ -1,23 +1,28 @@
 // LaCAM*'s costs and re-parenting (K. Okumura, "Improving LaCAM for Scalable
 // Eventually Optimal Multi-Agent Pathfinding", IJCAI 2023); see lacam.hpp.
 #include <cmath>
-#include <cstdlib>
 
 #include "distance_table.hpp"
 #include "lacam.hpp"
 
 namespace taut::pibt8 {
 
+namespace {
+// True iff u -> v changes both x and y (told by coordinates: cell ids alone
+// cannot tell on maps one or two cells wide).
+bool diagonal(const GridMoves& moves, CellId u, CellId v) {
+  return moves.x_of(u) != moves.x_of(v) && moves.y_of(u) != moves.y_of(v);
+}
+}  // namespace
+
 // Agents resting at their goal cost nothing; any other agent pays its move's
 // table cost, a wait as much as an orthogonal step.
 std::int64_t Lacam::edge_cost(const Configuration& from, const Configuration& to) const {
-  const int w = moves_.width();
   std::int64_t cost = 0;
   for (std::size_t i = 0; i < goals_.size(); ++i) {
     const CellId u = from[i], v = to[i];
     if (u == goals_[i] && v == goals_[i]) continue;
-    const int d = std::abs(int(v) - int(u));
-    cost += (d == 0 || d == 1 || d == w) ? kOrthogonalCost : kDiagonalCost;
+    cost += diagonal(moves_, u, v) ? kDiagonalCost : kOrthogonalCost;
   }
   return cost;
 }
@@ -61,7 +66,6 @@ void Lacam::rewire(HighNode& from, bool reopen, std::vector<HighNode*>& open,
 }
 
 void Lacam::measure(const HighNode* goal, std::int64_t& sum_of_costs, double& length) const {
-  const int w = moves_.width();
   std::vector<std::uint8_t> arrived(goals_.size(), 0);  // seen away from the goal, going back
   sum_of_costs = 0;
   length = 0.0;
@@ -75,8 +79,7 @@ void Lacam::measure(const HighNode* goal, std::int64_t& sum_of_costs, double& le
         arrived[i] = 1;
         sum_of_costs += t;
       }
-      const int d = std::abs(int(to[i]) - int(from[i]));
-      length += d == 0 ? 0.0 : (d == 1 || d == w) ? 1.0 : std::sqrt(2.0);
+      length += to[i] == from[i] ? 0.0 : diagonal(moves_, from[i], to[i]) ? std::sqrt(2.0) : 1.0;
     }
   }
 }

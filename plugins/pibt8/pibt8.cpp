@@ -134,18 +134,14 @@ Status Pibt8Generator::configure(const Params& params) {
   options_.guide.one_way = params.get_double("guidance_one_way", options_.guide.one_way);
   if (!(options_.guide.one_way >= 0.0 && options_.guide.one_way <= 1000.0))
     params.fail("guidance_one_way", "must be in [0, 1000]");
-  const std::int64_t rows = params.get_int("lane_rows", options_.guide.lane_rows);
-  if (rows < 0 || rows > 1000000)
-    params.fail("lane_rows", "must be in 0 .. 1000000 (0: corridor by corridor)");
+  // The bands of guidance_one_way's soft lane cost (the hard one-way lanes
+  // are the problem's: [pipeline] one_way_corridors, in query.lanes).
+  const std::int64_t rows = params.get_int("guidance_lane_rows", options_.guide.lane_rows);
+  if (rows < 1 || rows > 1000000) params.fail("guidance_lane_rows", "must be in 1 .. 1000000");
   options_.guide.lane_rows = int(rows);
-  const std::int64_t columns = params.get_int("lane_columns", options_.guide.lane_columns);
-  if (columns < 0 || columns > 1000000)
-    params.fail("lane_columns", "must be in 0 .. 1000000 (0: corridor by corridor)");
+  const std::int64_t columns = params.get_int("guidance_lane_columns", options_.guide.lane_columns);
+  if (columns < 1 || columns > 1000000) params.fail("guidance_lane_columns", "must be in 1 .. 1000000");
   options_.guide.lane_columns = int(columns);
-  if (options_.guide.one_way > 0.0 && (rows == 0 || columns == 0))
-    params.fail(rows == 0 ? "lane_rows" : "lane_columns",
-                "0 (corridor by corridor) is for one_way_corridors; guidance_one_way needs bands");
-  options_.one_way_corridors = params.get_bool("one_way_corridors", options_.one_way_corridors);
   options_.guide.crowd = params.get_double("guidance_crowd", options_.guide.crowd);
   if (!(options_.guide.crowd >= 0.0 && options_.guide.crowd <= 1000.0))
     params.fail("guidance_crowd", "must be in [0, 1000]");
@@ -171,31 +167,25 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, int connectivity,
   const Grid& grid = problem.grid;
   const Query& query = problem.query;
   const auto t0 = std::chrono::steady_clock::now();
-  cache_.attach(grid, connectivity,
-                Lanes::of(options_.one_way_corridors, options_.guide.lane_rows,
-                          options_.guide.lane_columns));
+  const Lanes& lanes = query.lanes;
+  cache_.attach(grid, connectivity, lanes);
   if (const CellId cut = cache_.moves().cut_off(); cut != kNoCell)
     return Status::error(Code::InputError,
                          "one_way_corridors with lane_rows = " +
-                             std::to_string(options_.guide.lane_rows) +
-                             ", lane_columns = " + std::to_string(options_.guide.lane_columns) +
+                             std::to_string(std::max(lanes.rows, 0)) +
+                             ", lane_columns = " + std::to_string(std::max(lanes.columns, 0)) +
                              " cut the map: cell " + cell_text(grid, cut) +
                              " cannot reach, or be reached from, the rest of its region "
                              "(a one-wide dead end, or lanes out of step with the aisles)");
   cache_.begin_query();
-  // Refuse up front what cannot fit: every table of this query may have to
-  // be searched in full.
-  const std::size_t budget = std::size_t(options_.table_cache_mb * 1048576.0);
+  // Refuse up front only what cannot fit: the tables kept, plus what a new
+  // table holds before it searches (eager tables: all they will hold).
+  const std::size_t budget = table_budget();
   const unsigned threads =
       options_.table_threads > 0 ? unsigned(options_.table_threads) : available_cpus();
   std::size_t needed = 0;
   if (!cache_.reserve(query.goals, budget, needed, options_.eager_tables ? threads : 0))
-    return Status::error(
-        Code::OutOfMemory,
-        "the distance tables of this query (" + std::to_string(query.size()) + " agents on " +
-            std::to_string(grid.width()) + " x " + std::to_string(grid.height()) + " cells) need " +
-            std::to_string(needed / 1048576 + 1) + " MB, more than table_cache_mb = " +
-            std::to_string(std::int64_t(options_.table_cache_mb)));
+    return tables_do_not_fit(problem, needed, "before any search");
   tables.assign(query.size(), nullptr);
   longest = 0.0;
   int built = 0;
@@ -207,6 +197,11 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, int connectivity,
   if (Status st = cache_.prefetch(query.goals, query.starts, threads, deadline, options_.eager_tables);
       !st.ok())
     return st;
+  // Searched as far as the starts, the tables hold the least this query
+  // needs: refuse it only if that does not fit.
+  cache_.evict(budget);
+  if (cache_.bytes() > budget)
+    return tables_do_not_fit(problem, cache_.bytes(), "searched only as far as the agents' starts");
   for (std::size_t i = 0; i < query.size(); ++i) {
     if (!tables[i]->reachable(query.starts[i]))
       return Status::error(Code::NoSolution,
@@ -221,6 +216,21 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, int connectivity,
   stats["distance_table_ms"] = ms_since(t0);
   stats["distance_cells_prefetched"] = cells_expanded(tables);
   return Status::success();
+}
+
+std::size_t Pibt8Generator::table_budget() const {
+  return std::size_t(options_.table_cache_mb * 1048576.0);
+}
+
+Status Pibt8Generator::tables_do_not_fit(const Problem& problem, std::size_t bytes,
+                                         const std::string& when) const {
+  return Status::error(Code::OutOfMemory,
+                       "the distance tables of this query (" + std::to_string(problem.query.size()) +
+                           " agents on " + std::to_string(problem.grid.width()) + " x " +
+                           std::to_string(problem.grid.height()) + " cells) need " +
+                           std::to_string(bytes / 1048576 + 1) + " MB " + when +
+                           ", more than table_cache_mb = " +
+                           std::to_string(std::int64_t(options_.table_cache_mb)));
 }
 
 Status Pibt8Generator::generate(const Problem& problem, DiscretePlan& out, const Deadline& deadline,
@@ -286,6 +296,7 @@ Status Pibt8Generator::plan(const Problem& problem, int connectivity, std::int64
                        std::size_t(options_.search_mb * 1048576.0)};
     limits.anytime = options_.anytime;
     limits.max_pibt_calls = max_calls;
+    limits.relieve = [&] { return cache_.relieve(table_budget()); };
     Deadline improve_until = Deadline::never();
     if (options_.anytime_seconds > 0.0)
       improve_until = Deadline(t_begin + std::chrono::duration_cast<Deadline::Clock::duration>(
@@ -365,6 +376,8 @@ Status Pibt8Generator::plan(const Problem& problem, int connectivity, std::int64
       priorities.advance(values, next);
       if (options_.guidance && query.horizon > 0) guidance_.advance(next.data());
       out.configs.push_back(next);
+      if (!cache_.relieve(table_budget()))
+        return tables_do_not_fit(problem, cache_.bytes(), "to plan one step after they were searched again");
     }
     stats["pibt_calls"] = double(out.steps());
   }
@@ -376,6 +389,7 @@ Status Pibt8Generator::plan(const Problem& problem, int connectivity, std::int64
   stats["pibt_steps"] = double(out.steps());
   stats["pibt_ms"] = ms_since(t0);
   stats["distance_table_mb"] = double(cache_.bytes()) / 1048576.0;
+  stats["distance_table_resets"] = double(cache_.resets());
   stats["distance_cells_expanded"] = cells_expanded(tables);
   if (status.ok() && !out.reached_goals && query.horizon == 0)
     log().info("pibt8: stopped after {} steps with agents away from their goals", out.steps());

@@ -3,6 +3,7 @@
 // 4-connected one) with disk-safe moves, driven step by step or by LaCAM.
 // See README.md, pibt.hpp and lacam.hpp.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "distance_cache.hpp"
@@ -36,7 +37,11 @@ struct Pibt8Options {
   std::int64_t refine_iterations = 0;    // groups tried (0: until the budget)
   std::int64_t refine_expansions = 5000;  // per single-agent search
   std::int64_t seed = 0;
-  double table_cache_mb = 4096.0;  // every table, this query's included
+  // Every table, this query's included, as they hold (not as they might):
+  // past it, tables of earlier queries are dropped and this query's biggest
+  // searches forgotten (searched again when asked); a query is refused only
+  // when its tables do not fit even so.
+  double table_cache_mb = 4096.0;
   int table_threads = 0;          // threads building distance tables (0: one per core)
   // Complete every new table at once (no open searches kept: 2 bytes per
   // cell each): lifelong runs with thousands of goals in use.
@@ -55,9 +60,6 @@ struct Pibt8Options {
   // windowed queries (horizon > 0); one-shot queries ignore it.
   bool guidance = false;
   GuidanceOptions guide;
-  // One-way corridors (grid_moves.hpp) in bands of guide.lane_rows rows and
-  // guide.lane_columns columns: moves against them are not legal at all.
-  bool one_way_corridors = false;
   // Only for tests: false drops the disk-safe rule (vertex and swap checks
   // only), which is not collision-free for disks. Not a parameter.
   bool disk_rule = true;
@@ -82,6 +84,9 @@ class Pibt8Generator : public ConfigurationGenerator {
  private:
   // Agent i's table in tables[i]; `longest` is the largest start-to-goal
   // distance in cells. NoSolution names an agent whose goal is unreachable.
+  std::size_t table_budget() const;  // table_cache_mb in bytes
+  // OutOfMemory: the tables need `bytes` `when` (a phrase), past the budget.
+  Status tables_do_not_fit(const Problem& problem, std::size_t bytes, const std::string& when) const;
   Status fetch_tables(const Problem& problem, int connectivity, const Deadline& deadline,
                       std::vector<const DistanceTable*>& tables, double& longest, Stats& stats);
   // generate() with these moves; LaCAM stops unsolved after `max_calls`

@@ -30,7 +30,9 @@ ConflictRepair::ConflictRepair(const Problem& problem, const DiscretePlan& raw,
       raw_paths_(problem.query.size()),
       total_budget_(deadline.within(options.total_time_budget)) {
   for (const Agent& a : problem.query.agents) radii_.push_back(a.radius);
-  sipp_.lanes.fit(problem.grid);  // once here, not per planner
+  // The problem's lanes, numbered once here, not per planner.
+  sipp_.lanes = problem.query.lanes;
+  if (sipp_.lanes.needs_fit()) sipp_.lanes.fit(problem.grid);
 }
 
 ConflictRepair::~ConflictRepair() = default;
@@ -53,7 +55,16 @@ void ConflictRepair::push(int a, int b, double t) {
 
 ValidationReport ConflictRepair::validate_now(RepairStats& stats) const {
   ++stats.validations;
-  return validate(problem_.grid, trajs_, radii_);
+  ValidatorOptions options;
+  options.deadline = deadline_;  // throws Error(Timeout or Cancelled) past it
+  return validate(problem_.grid, trajs_, radii_, options);
+}
+
+Status ConflictRepair::late(const RepairStats& stats) const {
+  return Status::error(deadline_.cancelled() ? Code::Cancelled : Code::Timeout,
+                       std::string(deadline_.cancelled() ? "cancelled" : "time limit reached") +
+                           " while repairing conflicts (" + std::to_string(stats.resolved_by_sipp) +
+                           " of " + std::to_string(stats.conflicts_found) + " fixed)");
 }
 
 std::vector<int> ConflictRepair::neighbours(int self, const Trajectory& tr, double from,
@@ -182,7 +193,7 @@ bool ConflictRepair::replan(int agent, double contact, const Deadline& budget, R
 
 void ConflictRepair::process(RepairStats& stats) {
   while (!queue_.empty()) {
-    // Past the deadline run() reverts whole agents in one pass instead.
+    // Past the deadline run() stops with Timeout.
     if (deadline_.expired()) {
       stats.deadline_hit = true;
       return;
@@ -222,6 +233,16 @@ void ConflictRepair::process(RepairStats& stats) {
 }
 
 Status ConflictRepair::run(RepairStats& stats) {
+  try {
+    return repair(stats);
+  } catch (const Error& e) {
+    if (e.code() != Code::Timeout && e.code() != Code::Cancelled) throw;
+    stats.deadline_hit = true;
+    return late(stats);
+  }
+}
+
+Status ConflictRepair::repair(RepairStats& stats) {
   const std::size_t n = problem_.query.size();
   if (trajs_.size() != n)
     return Status::error(Code::InputError, std::to_string(trajs_.size()) + " trajectories for " +
@@ -251,19 +272,16 @@ Status ConflictRepair::run(RepairStats& stats) {
 
   // The validator has the last word. What it still finds goes back to raw
   // moves: stretches first, then whole agents, then the whole raw plan.
+  // Past the run's deadline the repair stops: its result would come late.
   allow_sipp_ = false;
   constexpr int kStretchRounds = 3;
   for (int round = 0;; ++round) {
+    if (deadline_.expired()) {
+      stats.deadline_hit = true;
+      return late(stats);
+    }
     report = validate_now(stats);
     if (report.ok() || round > kStretchRounds + 1) break;
-    // Past the deadline: no stretches, and whole agents go back to raw without
-    // re-indexing (nothing searches any more).
-    const bool late = deadline_.expired();
-    if (late && round < kStretchRounds) round = kStretchRounds;
-    auto revert_whole_now = [&](int i) {
-      if (late) trajs_[i] = raw(i).whole();
-      else revert_whole(i);
-    };
     if (round < kStretchRounds) {
       for (const auto& c : report.conflicts) {
         const bool a_first = remaining_length(trajs_[c.a], c.first_contact) <
@@ -280,11 +298,11 @@ Status ConflictRepair::run(RepairStats& stats) {
         for (int i = 0; i < static_cast<int>(n); ++i) agents.push_back(i);
       }
       stats.reverted += static_cast<int>(report.conflicts.size());
-      for (int i : agents) revert_whole_now(i);
+      for (int i : agents) revert_whole(i);
     }
-    for (const auto& o : report.obstacles) revert_whole_now(o.agent);
-    for (int i : report.malformed) revert_whole_now(i);
-    if (!late) process(stats);
+    for (const auto& o : report.obstacles) revert_whole(o.agent);
+    for (int i : report.malformed) revert_whole(i);
+    process(stats);
   }
   stats.conflicts_remaining = static_cast<int>(report.conflicts.size());
   if (!report.ok()) {

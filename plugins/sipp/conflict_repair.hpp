@@ -53,7 +53,7 @@ struct RepairStats {
   int conflicts_remaining = 0;  // after the last validation
   int sipp_searches = 0;
   int validations = 0;
-  bool deadline_hit = false;
+  bool deadline_hit = false;   // the run's deadline stopped the repair
   double sipp_search_ms = 0.0;
 };
 
@@ -63,6 +63,11 @@ class ConflictRepair {
                  const RepairOptions& options, const Deadline& deadline);
   ~ConflictRepair();
 
+  // Repairs the trajectories in place. Timeout (Cancelled when the flag is
+  // raised) once the run's deadline has passed: the trajectories are then
+  // left half repaired. Its own budgets (time_budget, total_time_budget,
+  // total_expansions) only end the SIPP searches: what is left goes back to
+  // raw moves and the result is valid.
   Status run(RepairStats& stats);
 
  private:
@@ -91,12 +96,14 @@ class ConflictRepair {
   // Queues the pairs agent `self` collides with during [from, to].
   void queue_conflicts(int self, double from, double to);
   ValidationReport validate_now(RepairStats& stats) const;
+  Status repair(RepairStats& stats);
+  Status late(const RepairStats& stats) const;  // Timeout or Cancelled
 
   const Problem& problem_;
   const DiscretePlan& raw_plan_;
   std::vector<Trajectory>& trajs_;
   const RepairOptions& options_;
-  SippOptions sipp_;  // options_.sipp with its lanes fitted to the grid
+  SippOptions sipp_;  // options_.sipp with the problem's lanes, fitted to the grid
   const Deadline& deadline_;
   double t0_;
   std::vector<double> radii_;

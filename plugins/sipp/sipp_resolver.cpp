@@ -21,12 +21,6 @@ Status SippResolver::configure(const Params& p) {
   if (o.sipp.max_expansions < 1) p.fail("max_expansions", "must be >= 1");
   o.sipp.connectivity = static_cast<int>(p.get_int("connectivity", o.sipp.connectivity));
   if (o.sipp.connectivity != 4 && o.sipp.connectivity != 8) p.fail("connectivity", "must be 4 or 8");
-  const bool one_way = p.get_bool("one_way_corridors", false);
-  const std::int64_t rows = p.get_int("lane_rows", 1), columns = p.get_int("lane_columns", 1);
-  if (rows < 0 || rows > 1000000) p.fail("lane_rows", "must be in 0 .. 1000000 (0: corridor by corridor)");
-  if (columns < 0 || columns > 1000000)
-    p.fail("lane_columns", "must be in 0 .. 1000000 (0: corridor by corridor)");
-  o.sipp.lanes = Lanes::of(one_way, int(rows), int(columns));
   o.sipp.diagonal_duration = p.get_double("diagonal_duration", o.sipp.diagonal_duration);
   if (!(o.sipp.diagonal_duration >= 1.0 && o.sipp.diagonal_duration <= std::sqrt(2.0) + 1e-12))
     p.fail("diagonal_duration", "must be in [1, sqrt(2)] (1 = as fast as the grid plan)");
@@ -67,8 +61,6 @@ Status SippResolver::resolve(const Problem& problem, const DiscretePlan& raw,
   stats["sipp_search_ms"] = rs.sipp_search_ms;
   stats["sipp_validations"] = rs.validations;
   stats["sipp_ms"] = ms;
-  if (rs.deadline_hit)
-    log().warn("deadline reached: {} conflict(s) fell back to the raw plan", rs.reverted);
   log().debug("{} conflict(s): {} fixed by SIPP, {} reverted, {} left; {:.1f} ms", rs.conflicts_found,
               rs.resolved_by_sipp, rs.reverted, rs.conflicts_remaining, ms);
   return st;

@@ -41,11 +41,23 @@ bool ExactPuller::out_of_budget(const Deadline& deadline) {
   return report_.budget_hit;
 }
 
-bool ExactPuller::frozen_inside(int agent, double from, double to) const {
-  if (frozen_.empty()) return false;
-  const std::vector<double>& f = frozen_[agent];
+bool frozen_between(const std::vector<double>& f, double from, double to) {
   auto it = std::upper_bound(f.begin(), f.end(), from + kGainEps);
   return it != f.end() && *it < to - kGainEps;
+}
+
+int farthest_end(const std::vector<Waypoint>& w, int a, const std::vector<double>& frozen) {
+  int lo = a + 2, hi = static_cast<int>(w.size());  // the first b that holds a frozen time, or w.size()
+  while (lo < hi) {
+    const int mid = lo + (hi - lo) / 2;
+    if (frozen_between(frozen, w[a].t, w[mid].t)) hi = mid;
+    else lo = mid + 1;
+  }
+  return std::min(lo, static_cast<int>(w.size())) - 1;
+}
+
+bool ExactPuller::frozen_inside(int agent, double from, double to) const {
+  return !frozen_.empty() && frozen_between(frozen_[agent], from, to);
 }
 
 std::vector<int> ExactPuller::pass_order() const {
@@ -105,8 +117,7 @@ double ExactPuller::sweep(int agent, const Deadline& deadline) {
       return true;
     };
     // The farthest end the frozen waypoints allow.
-    int limit = a + 1;
-    while (limit < n && !frozen_inside(agent, w[a].t, w[limit + 1].t)) ++limit;
+    const int limit = frozen_.empty() ? n : farthest_end(w, a, frozen_[agent]);
     if (options_.search == EndSearch::Extend) {
       int refusals = 0;
       for (int b = a + 2; b <= limit && !out_of_budget(deadline); ++b) {

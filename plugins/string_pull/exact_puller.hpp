@@ -62,6 +62,14 @@ struct ExactPullReport {
   bool debug_failed = false;  // the brute-force check found a contact (a bug)
 };
 
+// True iff a time of `frozen` (sorted) lies strictly between `from` and `to`
+// (by more than 1e-9 on either side).
+bool frozen_between(const std::vector<double>& frozen, double from, double to);
+// The farthest waypoint b (a + 1 <= b < w.size()) that a shortcut from w[a]
+// may end on: none of `frozen` lies inside (w[a].t, w[b].t). By bisection:
+// the test grows with b, and the times with the index.
+int farthest_end(const std::vector<Waypoint>& w, int a, const std::vector<double>& frozen);
+
 class ExactPuller {
  public:
   // `frozen[i]`: times of agent i's waypoints that must stay (sorted; empty

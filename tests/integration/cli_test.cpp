@@ -1,6 +1,7 @@
 // The taut command line end to end: plans, validation, exit codes, and bad
 // input that must give one clear line and leave no output file behind.
 #include <nlohmann/json.hpp>
+#include <iterator>
 #include <regex>
 
 #include "cli_support.hpp"
@@ -143,11 +144,19 @@ TEST_F(Cli, PluginErrorsAreBandedAndNamed) {
 
 // The example plugin's pipeline is not built here: with the plugin absent it must fail
 // at the plugin lookup (32, naming the type), never as a bad config (31).
-TEST_F(Cli, TheExamplePipelineIsAValidConfig) {
+TEST_F(Cli, TheExamplePipelinesInTreeStagesAreAValidConfig) {
+  // The example's resolver is built out of tree (examples/delay_resolver,
+  // with its own contract test); its generator and smoother tables, as
+  // shipped, must plan here with an in-tree resolver in its place.
+  std::ifstream in("examples/delay_resolver/pipeline.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t resolver = text.find("\n[resolver]");
+  ASSERT_NE(resolver, std::string::npos) << text;
+  const std::string config = write("pipeline.toml", text.substr(0, resolver) + "\n[resolver]\ntype = \"sipp\"\n");
   const std::string out = tmp("plan.json");
-  expect_clean_failure(taut("plan --map " + kFix + "wall-6x4.map --random 2 --config "
-                            "examples/delay_resolver/pipeline.toml --out " + out),
-                       32, "delay_resolver", out);
+  const CliRun r = taut("plan --map " + kFix + "wall-6x4.map --random 2 --config " + config + " --out " + out);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(out));
 }
 
 TEST_F(Cli, PluginsListsKindsTypesAndRefusedFiles) {

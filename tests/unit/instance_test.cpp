@@ -122,6 +122,26 @@ TEST(ConnectedComponents, DiagonalsAddNothingWithoutCornerCutting) {
   EXPECT_GT(a_to_b.size(), 1u);  // Berlin_1_256 has isolated pockets
 }
 
+TEST(ConnectedComponents, LargestComponentIsTheFloodsLargest) {
+  // A 9 x 4 map cut by a wall at column 3 into 3 x 4 and 5 x 4 rooms.
+  Grid g(9, 4);
+  for (int y = 0; y < 4; ++y) g.set_blocked(3, y, true);
+  const std::vector<CellId> cells = largest_component(g);
+  const std::set<CellId> want = largest_component_by_flood(g);
+  EXPECT_EQ(std::set<CellId>(cells.begin(), cells.end()), want);
+  EXPECT_TRUE(std::is_sorted(cells.begin(), cells.end()));
+  EXPECT_EQ(cells.size(), 20u);
+  EXPECT_EQ(cells.front(), g.id(4, 0));
+  // Two as large: the one holding the lower cell.
+  Grid twins(7, 2);
+  for (int y = 0; y < 2; ++y) twins.set_blocked(3, y, true);
+  EXPECT_EQ(largest_component(twins).front(), twins.id(0, 0));
+  Grid walls(4, 3);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x) walls.set_blocked(x, y, true);
+  EXPECT_TRUE(largest_component(walls).empty());
+}
+
 TEST(ConnectedComponents, RejectsOtherConnectivity) {
   const Grid g(3, 2);
   EXPECT_NE(input_error([&] { connected_components(g, 6); }).find("4 or 8"), std::string::npos);

@@ -313,3 +313,146 @@ TEST(PipelineRun, BadQueryIsAnInputError) {
 }
 
 }  // namespace
+
+// ------------------------------------------------- one stage loop for both
+
+namespace window {
+
+// The instance as a window of `horizon` steps.
+taut::Query windowed(const Instance& in, int horizon) {
+  taut::Query q = in.query;
+  q.horizon = horizon;
+  return q;
+}
+
+}  // namespace window
+
+TEST(PipelineStages, AStageThatReturnsPastTheDeadlineStopsTheNextInRunsAndWindows) {
+  taut::Pipeline p = make(kHeader + "stages = [\"gen\", \"s1\"]\n[gen]\ntype = \"mock_line\"\n"
+                                    "outlast_deadline = true\n[s1]\ntype = \"mock_chain_smoother\"\n");
+  Instance in;
+  const taut::PipelineResult whole = p.run(in.grid, in.query, taut::Deadline::in_seconds(0.02));
+  EXPECT_EQ(whole.status.code, taut::Code::Timeout) << whole.status.describe();
+  EXPECT_EQ(whole.status.stage, "s1");
+  const taut::PipelineResult w =
+      p.run_window(in.grid, window::windowed(in, 8), 4, taut::Deadline::in_seconds(0.02));
+  EXPECT_EQ(w.status.code, taut::Code::Timeout) << w.status.describe();
+  EXPECT_EQ(w.status.stage, "s1");
+  EXPECT_FALSE(w.solved);
+  ASSERT_EQ(w.timings.size(), 1u);  // s1 never ran
+  EXPECT_EQ(w.stats.count("chain"), 0u);
+}
+
+TEST(PipelineStages, TheValidatorHonoursTheDeadlineToo) {
+  // The only stage returns past the deadline: the validator, the last stage,
+  // does not run, and the run is not solved.
+  taut::Pipeline p = make(kHeader + "stages = [\"gen\"]\n[gen]\ntype = \"mock_line\"\noutlast_deadline = true\n");
+  Instance in;
+  std::atomic<bool> cancel{false};
+  for (bool is_window : {false, true}) {
+    const taut::PipelineResult r =
+        is_window ? p.run_window(in.grid, window::windowed(in, 8), 4, taut::Deadline::in_seconds(0.02))
+                  : p.run(in.grid, in.query, taut::Deadline::in_seconds(0.02, &cancel));
+    EXPECT_EQ(r.status.code, taut::Code::Timeout) << r.status.describe();
+    EXPECT_EQ(r.status.stage, "validate");
+    EXPECT_FALSE(r.solved);
+    EXPECT_FALSE(r.validated);
+  }
+}
+
+TEST(PipelineStages, StageStatsInAWindowArePrefixedPerInstance) {
+  taut::Pipeline p = make(kHeader + "stages = [\"gen\", \"s1\", \"s2\"]\n[gen]\ntype = \"mock_line\"\n"
+                                    "[s1]\ntype = \"mock_chain_smoother\"\ntag = 1\n"
+                                    "[s2]\ntype = \"mock_chain_smoother\"\ntag = 2\n");
+  Instance in;
+  const taut::PipelineResult r = p.run_window(in.grid, window::windowed(in, 8), 4, taut::Deadline::never());
+  ASSERT_TRUE(r.status.ok()) << r.status.describe();
+  EXPECT_TRUE(r.solved);
+  EXPECT_DOUBLE_EQ(r.stats.at("s1.chain"), 1.0);
+  EXPECT_DOUBLE_EQ(r.stats.at("s2.chain"), 2.0);
+  EXPECT_EQ(r.stats.count("chain"), 0u);
+  EXPECT_DOUBLE_EQ(r.stats.at("mock_steps"), 8.0);  // one generator: its own names
+  EXPECT_EQ(r.raw.steps(), 4);
+}
+
+TEST(PipelineStages, AWindowPlansExactlyItsHorizon) {
+  taut::Pipeline p = make(kHeader + "stages = [\"gen\"]\n[gen]\ntype = \"mock_line\"\nfail_in = \"short_window\"\n");
+  Instance in;
+  // Seven steps for a window of eight, of which four are kept: still refused.
+  const taut::PipelineResult r = p.run_window(in.grid, window::windowed(in, 8), 4, taut::Deadline::never());
+  EXPECT_EQ(r.status.code, taut::Code::PluginError) << r.status.describe();
+  EXPECT_EQ(r.status.stage, "gen");
+  EXPECT_NE(r.status.message.find("exactly its horizon"), std::string::npos) << r.status.message;
+}
+
+TEST(PipelineStages, AWindowChecksConfigurationSizesBeforeTheCut) {
+  taut::Pipeline p = make(kHeader + "stages = [\"gen\"]\n[gen]\ntype = \"mock_line\"\nfail_in = \"sizes\"\n");
+  Instance in;
+  bool cut_ran = false;
+  const taut::PipelineResult r =
+      p.run_window(in.grid, window::windowed(in, 8), 4, taut::Deadline::never(), [&](const taut::DiscretePlan&) {
+        cut_ran = true;  // a cut may read every agent of every configuration
+        return 4;
+      });
+  EXPECT_EQ(r.status.code, taut::Code::PluginError) << r.status.describe();
+  EXPECT_NE(r.status.message.find("cells for 2 agents"), std::string::npos) << r.status.message;
+  EXPECT_FALSE(cut_ran);
+}
+
+// ------------------------------------------------------------------- lanes
+
+TEST(PipelineLanes, EveryStageGetsTheLanesOfOneSetting) {
+  taut::Pipeline p = make(kHeader + "stages = [\"gen\", \"s1\", \"s2\", \"r1\", \"r2\"]\n"
+                                    "one_way_corridors = true\nlane_rows = 2\nlane_columns = 3\n"
+                                    "[gen]\ntype = \"mock_line\"\n"
+                                    "[s1]\ntype = \"mock_chain_smoother\"\n[s2]\ntype = \"mock_chain_smoother\"\n"
+                                    "[r1]\ntype = \"mock_chain_resolver\"\n[r2]\ntype = \"mock_chain_resolver\"\n");
+  EXPECT_EQ(p.settings().lanes.rows, 2);
+  EXPECT_EQ(p.settings().lanes.columns, 3);
+  Instance in;  // an open map: no corridor, nothing against a lane
+  for (bool is_window : {false, true}) {
+    const taut::PipelineResult r = is_window ? p.run_window(in.grid, window::windowed(in, 8), 8, taut::Deadline::never())
+                                             : p.run(in.grid, in.query, taut::Deadline::never());
+    ASSERT_TRUE(r.status.ok()) << r.status.describe();
+    for (const char* key : {"mock_lanes", "s1.lanes", "s2.lanes", "r1.lanes", "r2.lanes"})
+      EXPECT_DOUBLE_EQ(r.stats.at(key), 2003.0) << key << (is_window ? " in a window" : "");
+  }
+}
+
+TEST(PipelineLanes, TheValidatorRefusesAMoveAgainstALane) {
+  // Row 1 of a 9 x 3 map is a one-wide corridor (x = 1..7); bands of one
+  // row make it westbound, and mock_line drives agent 0 east along it.
+  taut::Grid g(9, 3);
+  for (int x = 1; x <= 7; ++x) g.set_blocked(x, 0, true), g.set_blocked(x, 2, true);
+  taut::Query q;
+  q.agents = {{0, 0.35}};
+  q.starts = {g.id(0, 1)};
+  q.goals = {g.id(8, 1)};
+  const std::string stages = "stages = [\"gen\"]\n[gen]\ntype = \"mock_line\"\n";
+  const taut::PipelineResult free = make(kHeader + stages).run(g, q, taut::Deadline::never());
+  EXPECT_TRUE(free.solved) << free.status.describe();
+  const taut::PipelineResult r =
+      make(kHeader + "one_way_corridors = true\n" + stages).run(g, q, taut::Deadline::never());
+  EXPECT_EQ(r.status.code, taut::Code::InvalidPlan) << r.status.describe();
+  EXPECT_EQ(r.status.stage, "validate");
+  ASSERT_EQ(r.validation.lanes.size(), 1u);
+  EXPECT_EQ(r.validation.lanes[0].cell, (taut::Cell{1, 1}));
+  EXPECT_NE(r.status.message.find("against a one-way lane"), std::string::npos) << r.status.message;
+  // Eastbound (corridor by corridor, the first row eastbound): solved.
+  q.lanes = taut::Lanes::of(true, 0, 0);
+  EXPECT_TRUE(make(kHeader + stages).run(g, q, taut::Deadline::never()).solved);
+}
+
+TEST(PipelineLanes, LaneKeysBelongToThePipelineTable) {
+  auto [c1, m1] = error_of(kHeader + "stages = [\"g\"]\n[g]\ntype = \"mock_line\"\none_way_corridors = true\n");
+  EXPECT_EQ(c1, taut::Code::ConfigError);
+  EXPECT_NE(m1.find("test.toml:6:1"), std::string::npos) << m1;
+  EXPECT_NE(m1.find("[pipeline]"), std::string::npos) << m1;
+  auto [c2, m2] = error_of(kHeader + "stages = [\"g\"]\nlane_rows = 2\n[g]\ntype = \"mock_line\"\n");
+  EXPECT_EQ(c2, taut::Code::ConfigError);
+  EXPECT_NE(m2.find("needs one_way_corridors = true"), std::string::npos) << m2;
+  auto [c3, m3] = error_of(kHeader + "stages = [\"g\"]\none_way_corridors = true\nlane_columns = -1\n"
+                                     "[g]\ntype = \"mock_line\"\n");
+  EXPECT_EQ(c3, taut::Code::ConfigError);
+  EXPECT_NE(m3.find("lane_columns"), std::string::npos) << m3;
+}

@@ -343,5 +343,91 @@ TEST(Validator, OptionsSelectChecks) {
   EXPECT_TRUE(run(g, {}).ok());
 }
 
+// ------------------------------------------------------- lanes and deadline
+
+namespace lanes_cases {
+
+// An 11 x 5 map whose rows 1 and 3 are one-wide corridors (x = 2..8), with
+// open columns 0-1 and 9-10 joining them.
+Grid corridors() {
+  Grid g(11, 5);
+  for (int x = 2; x <= 8; ++x)
+    for (int y : {0, 2, 4}) g.set_blocked(x, y, true);
+  return g;
+}
+
+}  // namespace lanes_cases
+
+TEST(ValidatorLanes, AMoveAgainstALaneIsAViolation) {
+  const Grid g = lanes_cases::corridors();
+  // Bands of one row: row 1 is westbound (odd), row 3 westbound too; rows
+  // 0, 2, 4 eastbound. Corridor by corridor: row 1 eastbound, row 3 westbound.
+  const Trajectory east_in_row_1 = traj({{0, 1, 1}, {1, 2, 1}, {2, 3, 1}});
+  const Trajectory west_in_row_3 = traj({{0, 6, 3}, {3, 3, 3}});  // one long piece
+  ValidatorOptions bands;
+  bands.lanes = Lanes{1, 1};
+  ValidationReport rep = run(g, {east_in_row_1, west_in_row_3}, kR, bands);
+  ASSERT_EQ(rep.lanes.size(), 1u);
+  EXPECT_EQ(rep.lanes[0].agent, 0);
+  EXPECT_EQ(rep.lanes[0].cell, (Cell{2, 1}));
+  EXPECT_DOUBLE_EQ(rep.lanes[0].time, 0.0);
+  EXPECT_FALSE(rep.ok());
+
+  ValidatorOptions alternate;
+  alternate.lanes = Lanes::of(true, 0, 0);  // numbered for the grid by validate()
+  rep = run(g, {east_in_row_1, west_in_row_3}, kR, alternate);
+  EXPECT_TRUE(rep.ok()) << rep.lanes.size();
+  // The same moves backwards go against both lanes.
+  const Trajectory west_in_row_1 = traj({{0, 4, 1}, {2, 2, 1}});
+  const Trajectory east_in_row_3 = traj({{0, 3, 3}, {1, 4, 3}});
+  rep = run(g, {west_in_row_1, east_in_row_3}, kR, alternate);
+  ASSERT_EQ(rep.lanes.size(), 2u);
+  EXPECT_EQ(rep.lanes[1].cell.y, 3);
+  // Without lanes nothing is checked; moves in the open columns are free.
+  EXPECT_TRUE(run(g, {west_in_row_1, east_in_row_3}).ok());
+  const Trajectory up_column_0 = traj({{0, 0, 4}, {4, 0, 0}});
+  EXPECT_TRUE(run(g, {up_column_0}, kR, alternate).ok());
+}
+
+TEST(ValidatorLanes, RowsOnlyLanesLeaveColumnsTwoWay) {
+  // A 5 x 9 map with one-wide columns 1 and 3 (y = 1..7).
+  Grid g(5, 9);
+  for (int y = 1; y <= 7; ++y)
+    for (int x : {0, 2, 4}) g.set_blocked(x, y, true);
+  const Trajectory north_in_column_1 = traj({{0, 1, 5}, {2, 1, 3}});  // column 1: northbound by bands of 1
+  ValidatorOptions columns;
+  columns.lanes = Lanes{0, 1};
+  EXPECT_TRUE(columns.lanes.on());
+  EXPECT_EQ(run(g, {north_in_column_1}, kR, columns).lanes.size(), 0u);
+  const Trajectory south_in_column_1 = traj({{0, 1, 3}, {2, 1, 5}});
+  EXPECT_EQ(run(g, {south_in_column_1}, kR, columns).lanes.size(), 1u);
+  ValidatorOptions rows;
+  rows.lanes = Lanes{1, 0};
+  EXPECT_TRUE(run(g, {south_in_column_1}, kR, rows).ok());
+}
+
+TEST(ValidatorDeadline, AnExpiredDeadlineOrARaisedFlagStopsIt) {
+  const Grid g(7, 3);
+  const std::vector<Trajectory> t = {traj({{0, 0, 0}, {1, 1, 0}}), traj({{0, 6, 2}, {1, 5, 2}})};
+  ValidatorOptions o;
+  o.deadline = Deadline(Deadline::Clock::now() - std::chrono::seconds(1));
+  try {
+    run(g, t, kR, o);
+    ADD_FAILURE() << "validate() finished past its deadline";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Code::Timeout) << e.what();
+  }
+  std::atomic<bool> cancel{true};
+  o.deadline = Deadline::in_seconds(60, &cancel);
+  try {
+    run(g, t, kR, o);
+    ADD_FAILURE() << "validate() ignored the cancel flag";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Code::Cancelled) << e.what();
+  }
+  cancel = false;
+  EXPECT_TRUE(run(g, t, kR, o).ok());
+}
+
 }  // namespace
 }  // namespace taut

@@ -149,10 +149,21 @@ ObstacleViolation describe_hit(const Grid& g, int agent, double time, const Vec2
   return v;
 }
 
+// Throws once the deadline has passed: the caller sees no partial report.
+void check_deadline(const Deadline& d) {
+  if (!d.expired()) return;
+  if (d.cancelled()) throw Error(Code::Cancelled, "validation cancelled");
+  throw Error(Code::Timeout, "time limit reached while validating");
+}
+
+constexpr std::size_t kAgentsPerDeadlineCheck = 256;
+
 void check_obstacles(const Grid& g, const std::vector<Trajectory>& trajs,
                      const std::vector<double>& radii, const std::vector<int>& agents,
-                     std::vector<ObstacleViolation>& out) {
-  for (const int i : agents) {
+                     const Deadline& deadline, std::vector<ObstacleViolation>& out) {
+  for (std::size_t k = 0; k < agents.size(); ++k) {
+    if (k % kAgentsPerDeadlineCheck == 0) check_deadline(deadline);
+    const int i = agents[k];
     const auto& w = trajs[i].waypoints;
     const double r = radii[i];
     const std::size_t pieces = std::max<std::size_t>(1, w.size() - 1);
@@ -163,6 +174,47 @@ void check_obstacles(const Grid& g, const std::vector<Trajectory>& trajs,
         break;
       }
     }
+  }
+}
+
+// -------------------------------------------------------------------- lanes
+
+// The corridor cell of the piece p-q that runs against its lane, if any: as
+// against_lane (taut/core/lanes.hpp) for unit moves, and for longer pieces
+// along a row (column) every corridor cell between their ends.
+std::optional<Cell> against_lanes(const Grid& g, const Lanes& lanes, const Vec2& p, const Vec2& q) {
+  constexpr double kTol = 1e-9;
+  const double dx = q.x() - p.x(), dy = q.y() - p.y();
+  auto nearest = [](double v) { return static_cast<int>(std::lround(v)); };
+  if (lanes.rows != 0 && std::abs(dx) > kTol && std::abs(dy) < 0.5) {
+    const int y = nearest((p.y() + q.y()) / 2);
+    if ((dx > 0) != lanes.eastbound(y))
+      for (int x = nearest(std::min(p.x(), q.x())); x <= nearest(std::max(p.x(), q.x())); ++x)
+        if (g.free(x, y) && g.blocked(x, y - 1) && g.blocked(x, y + 1)) return Cell{x, y};
+  }
+  if (lanes.columns != 0 && std::abs(dy) > kTol && std::abs(dx) < 0.5) {
+    const int x = nearest((p.x() + q.x()) / 2);
+    if ((dy > 0) != lanes.southbound(x))
+      for (int y = nearest(std::min(p.y(), q.y())); y <= nearest(std::max(p.y(), q.y())); ++y)
+        if (g.free(x, y) && g.blocked(x - 1, y) && g.blocked(x + 1, y)) return Cell{x, y};
+  }
+  return std::nullopt;
+}
+
+void check_lanes(const Grid& g, const std::vector<Trajectory>& trajs, Lanes lanes,
+                 const std::vector<int>& agents, const Deadline& deadline,
+                 std::vector<LaneViolation>& out) {
+  if (!lanes.on()) return;
+  if (lanes.needs_fit()) lanes.fit(g);
+  for (std::size_t k = 0; k < agents.size(); ++k) {
+    if (k % kAgentsPerDeadlineCheck == 0) check_deadline(deadline);
+    const int i = agents[k];
+    const auto& w = trajs[i].waypoints;
+    for (std::size_t p = 0; p + 1 < w.size(); ++p)
+      if (const auto cell = against_lanes(g, lanes, w[p].pos(), w[p + 1].pos())) {
+        out.push_back({i, w[p].t, *cell});
+        break;
+      }
   }
 }
 
@@ -187,7 +239,7 @@ class PairSweep {
     sorted_.reserve(4 * n);
   }
 
-  void run(std::size_t max_conflicts) {
+  void run(std::size_t max_conflicts, const Deadline& deadline) {
     if (agents_.size() < 2) return;
     double t_lo = kInf, t_hi = -kInf;
     for (const int i : agents_) {
@@ -200,6 +252,7 @@ class PairSweep {
     const double k0 = std::floor(t_lo);
     const long windows = std::max(1L, static_cast<long>(std::ceil((t_hi - k0) / len)));
     for (long k = 0; k < windows; ++k) {
+      check_deadline(deadline);
       window(k0 + k * len, k0 + (k + 1) * len);
       if (max_conflicts > 0 && report_.conflicts.size() >= max_conflicts) break;
     }
@@ -355,9 +408,12 @@ ValidationReport validate(const Grid& grid, const std::vector<Trajectory>& traje
     else
       report.malformed.push_back(static_cast<int>(i));
   }
-  if (options.check_obstacles) check_obstacles(grid, trajectories, radii, agents, report.obstacles);
+  check_deadline(options.deadline);
+  if (options.check_obstacles)
+    check_obstacles(grid, trajectories, radii, agents, options.deadline, report.obstacles);
+  check_lanes(grid, trajectories, options.lanes, agents, options.deadline, report.lanes);
   if (options.check_pairs)
-    PairSweep(trajectories, radii, agents, report).run(options.max_conflicts);
+    PairSweep(trajectories, radii, agents, report).run(options.max_conflicts, options.deadline);
 
   std::sort(report.conflicts.begin(), report.conflicts.end(),
             [](const PairConflict& x, const PairConflict& y) {
@@ -368,6 +424,10 @@ ValidationReport validate(const Grid& grid, const std::vector<Trajectory>& traje
     report.conflicts.resize(options.max_conflicts);
   std::sort(report.obstacles.begin(), report.obstacles.end(),
             [](const ObstacleViolation& x, const ObstacleViolation& y) {
+              return x.time != y.time ? x.time < y.time : x.agent < y.agent;
+            });
+  std::sort(report.lanes.begin(), report.lanes.end(),
+            [](const LaneViolation& x, const LaneViolation& y) {
               return x.time != y.time ? x.time < y.time : x.agent < y.agent;
             });
   return report;

@@ -116,25 +116,31 @@ Query query_from_scenario(const Grid& grid, const Scenario& scen, int agents, do
   return q;
 }
 
-Query random_query(const Grid& grid, int agents, double radius, std::uint64_t seed,
-                   int connectivity) {
-  if (agents <= 0)
-    throw Error(Code::InputError, "the number of agents must be positive, got " + std::to_string(agents));
+std::vector<CellId> largest_component(const Grid& grid, int connectivity) {
   const std::vector<int> label = connected_components(grid, connectivity);
-  // Largest component; the lowest label wins ties.
+  // Labels are numbered from the lowest cell on: the lowest label wins ties.
   std::vector<std::size_t> sizes;
   for (int l : label)
     if (l >= 0) {
       if (static_cast<std::size_t>(l) >= sizes.size()) sizes.resize(l + 1, 0);
       ++sizes[l];
     }
-  // Errors name the map file first, as the readers' do ("m.map: ...").
-  const std::string map = grid.name.empty() ? std::string("map") : grid.name;
-  if (sizes.empty()) throw Error(Code::InputError, map + ": no free cell");
-  const int best = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
   std::vector<CellId> cells;
+  if (sizes.empty()) return cells;
+  const int best = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
   for (CellId c = 0; c < static_cast<CellId>(label.size()); ++c)
     if (label[c] == best) cells.push_back(c);
+  return cells;
+}
+
+Query random_query(const Grid& grid, int agents, double radius, std::uint64_t seed,
+                   int connectivity) {
+  if (agents <= 0)
+    throw Error(Code::InputError, "the number of agents must be positive, got " + std::to_string(agents));
+  const std::vector<CellId> cells = largest_component(grid, connectivity);
+  // Errors name the map file first, as the readers' do ("m.map: ...").
+  const std::string map = grid.name.empty() ? std::string("map") : grid.name;
+  if (cells.empty()) throw Error(Code::InputError, map + ": no free cell");
   const std::size_t n = agents;
   // Goals differ from their own start, so one agent needs two cells.
   if (cells.size() < std::max<std::size_t>(n, 2))

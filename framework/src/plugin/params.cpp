@@ -17,12 +17,12 @@ std::string toml_position(const toml::source_region& where, const std::string& f
 
 Params make_params(std::shared_ptr<toml::table> document, const toml::table& table,
                    std::string instance_id, std::string source) {
-  auto impl = std::make_shared<Params::Impl>();
+  auto impl = std::make_shared<ParamsAccess::Impl>();
   impl->document = std::move(document);
   impl->table = &table;
   impl->instance_id = std::move(instance_id);
   impl->source = std::move(source);
-  return Params(std::move(impl));
+  return ParamsAccess::make(std::move(impl));
 }
 
 Params::Params() : impl_(std::make_shared<Impl>()) {}
@@ -45,7 +45,7 @@ Params Params::from_toml(std::string_view text, std::string_view source) {
 const std::string& Params::instance_id() const { return impl_->instance_id; }
 
 namespace {
-const toml::node* lookup(const Params::Impl& impl, std::string_view key) {
+const toml::node* lookup(const ParamsAccess::Impl& impl, std::string_view key) {
   if (!impl.table) return nullptr;
   impl.read.emplace(key);
   return impl.table->get(key);

@@ -18,6 +18,12 @@ struct Params::Impl {
   mutable std::set<std::string, std::less<>> read;
 };
 
+// Builds and reads Params' private state.
+struct ParamsAccess {
+  using Impl = Params::Impl;
+  static Params make(std::shared_ptr<Impl> impl) { return Params(std::move(impl)); }
+};
+
 // "file:line:col" of a toml node.
 std::string toml_position(const toml::source_region& where, const std::string& fallback_source);
 

@@ -20,11 +20,15 @@ std::string describe_failure(const ValidationReport& v) {
   std::ostringstream os;
   os << "plan failed validation: " << v.conflicts.size() << " colliding pair(s), "
      << v.obstacles.size() << " obstacle hit(s), " << v.malformed.size() << " malformed trajectory(ies)";
+  if (!v.lanes.empty()) os << ", " << v.lanes.size() << " move(s) against a one-way lane";
   if (!v.conflicts.empty())
     os << "; first: agents " << v.conflicts.front().a << " and " << v.conflicts.front().b
        << " at t=" << v.conflicts.front().first_contact;
   else if (!v.obstacles.empty())
     os << "; first: agent " << v.obstacles.front().agent << " at t=" << v.obstacles.front().time;
+  else if (!v.lanes.empty())
+    os << "; first: agent " << v.lanes.front().agent << " at t=" << v.lanes.front().time << " in corridor cell ("
+       << v.lanes.front().cell.x << ", " << v.lanes.front().cell.y << ")";
   return os.str();
 }
 
@@ -84,7 +88,93 @@ Status after_deadline(Status st, const Deadline& d) {
   return st;
 }
 
+// Runs the validator as the last stage: after a deadline check, on the
+// query's lanes, stopping at the deadline; late counts as Timeout.
+bool validate_stage(const Problem& problem, const Deadline& deadline, PipelineResult& r) {
+  const std::string kStage = "validate";
+  if (deadline.expired()) {
+    r.status = deadline_status(deadline, kStage);
+    return false;
+  }
+  const auto t0 = Clock::now();
+  ValidatorOptions options;
+  options.lanes = problem.query.lanes;
+  options.deadline = deadline;
+  Status st = guarded(kStage, "validator", [&] {
+    std::vector<double> radii;
+    for (const Agent& a : problem.query.agents) radii.push_back(a.radius);
+    r.validation = validate(problem.grid, r.trajectories, radii, options);
+    return Status::success();
+  });
+  if (!st.ok() && st.code != Code::Timeout && st.code != Code::Cancelled && st.code != Code::OutOfMemory)
+    st.code = Code::InvalidPlan;
+  if (st.ok() && deadline.expired()) {
+    st = deadline_status(deadline, kStage);
+    st.message = deadline.cancelled() ? "cancelled while validating" : "time limit reached while validating";
+  }
+  r.timings.push_back({kStage, ms_since(t0)});
+  if (!st.ok()) {
+    r.status = after_deadline(st, deadline);
+    return false;
+  }
+  r.validated = r.validation.ok();
+  if (!r.validated) {
+    r.status = Status{Code::InvalidPlan, describe_failure(r.validation), kStage};
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+Query with_lanes(const Grid& grid, const Query& query, const Lanes& lanes) {
+  Query q = query;
+  if (!q.lanes.on()) q.lanes = lanes;
+  if (q.lanes.needs_fit()) q.lanes.fit(grid);
+  return q;
+}
+
+bool run_stages(std::vector<Stage>& stages, const Problem& problem, const Deadline& deadline,
+                const StageChecks& checks, PipelineResult& r) {
+  const Problem& later = checks.later ? *checks.later : problem;
+  bool have_trajectories = false;
+  for (Stage& s : stages) {
+    if (deadline.expired()) {
+      r.status = deadline_status(deadline, s.id);
+      return false;
+    }
+    const auto t0 = Clock::now();
+    Status st;
+    Stats stage_stats;
+    if (s.kind == PluginKind::Generator) {
+      auto* g = static_cast<ConfigurationGenerator*>(s.plugin.get());
+      st = guarded(s.id, s.type, [&] { return g->generate(problem, r.raw, deadline, stage_stats); });
+      if (st.ok()) {
+        std::string why = check_raw_plan(problem.query, r.raw);
+        if (why.empty() && checks.plan) why = checks.plan(r.raw);
+        if (!why.empty()) st = Status{Code::PluginError, why, s.id};
+      }
+    } else {
+      if (!have_trajectories) {
+        r.trajectories = to_trajectories(problem.grid, r.raw, problem.query.start_time);
+        have_trajectories = true;
+      }
+      st = run_trajectory_stage(s, later, r.raw, r.trajectories, stage_stats, deadline);
+      if (st.ok() && checks.trajectories)
+        if (std::string why = checks.trajectories(r.trajectories); !why.empty())
+          st = Status{Code::PluginError, why, s.id};
+    }
+    const std::string prefix = stats_prefix(stages, s);
+    for (const auto& [key, value] : stage_stats) r.stats[prefix + key] = value;
+    r.timings.push_back({s.id, ms_since(t0)});
+    if (!st.ok()) {
+      r.status = after_deadline(st, deadline);
+      return false;
+    }
+  }
+  if (!have_trajectories) r.trajectories = to_trajectories(problem.grid, r.raw, problem.query.start_time);
+  return validate_stage(later, deadline, r);
+}
 
 Pipeline::Pipeline(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Pipeline::Pipeline(Pipeline&&) noexcept = default;
@@ -147,7 +237,6 @@ Grid Pipeline::build_graph(const GraphRequest& request, const Deadline& deadline
 PipelineResult Pipeline::run(const Grid& grid, const Query& query, const Deadline& deadline) {
   const auto t_start = Clock::now();
   PipelineResult r;
-  const Problem problem{grid, query};
   auto finish = [&] {
     r.total_ms = ms_since(t_start);
     return r;
@@ -158,48 +247,10 @@ PipelineResult Pipeline::run(const Grid& grid, const Query& query, const Deadlin
     r.status = Status::error(e.code(), e.what());
     return finish();
   }
-  bool have_trajectories = false;
-  for (Stage& s : impl_->stages) {
-    if (deadline.expired()) {
-      r.status = deadline_status(deadline, s.id);
-      return finish();
-    }
-    const auto t0 = Clock::now();
-    Status st;
-    Stats stage_stats;
-    if (s.kind == PluginKind::Generator) {
-      auto* g = static_cast<ConfigurationGenerator*>(s.plugin.get());
-      st = guarded(s.id, s.type, [&] { return g->generate(problem, r.raw, deadline, stage_stats); });
-      if (st.ok())
-        if (std::string why = check_raw_plan(query, r.raw); !why.empty())
-          st = Status{Code::PluginError, why, s.id};
-    } else {
-      if (!have_trajectories) {
-        r.trajectories = to_trajectories(grid, r.raw, query.start_time);
-        have_trajectories = true;
-      }
-      st = run_trajectory_stage(s, problem, r.raw, r.trajectories, stage_stats, deadline);
-    }
-    const std::string prefix = stats_prefix(impl_->stages, s);
-    for (const auto& [key, value] : stage_stats) r.stats[prefix + key] = value;
-    r.timings.push_back({s.id, ms_since(t0)});
-    if (!st.ok()) {
-      r.status = after_deadline(st, deadline);
-      return finish();
-    }
-  }
-  if (!have_trajectories) r.trajectories = to_trajectories(grid, r.raw, query.start_time);
-
-  const auto t0 = Clock::now();
-  std::vector<double> radii;
-  for (const Agent& a : query.agents) radii.push_back(a.radius);
-  try {
-    r.validation = validate(grid, r.trajectories, radii);
-  } catch (const Error& e) {
-    r.status = Status{Code::InvalidPlan, e.what(), "validate"};
-    return finish();
-  }
-  r.timings.push_back({"validate", ms_since(t0)});
+  const Query q = with_lanes(grid, query, impl_->settings.lanes);
+  const bool validated = run_stages(impl_->stages, Problem{grid, q}, deadline, {}, r);
+  // A plan that ran through every stage gets its figures, valid or not.
+  if (!validated && !(r.status.code == Code::InvalidPlan && r.status.stage == "validate")) return finish();
 
   double makespan = 0.0, soc = 0.0, length = 0.0;
   for (const Trajectory& t : r.trajectories) {
@@ -210,10 +261,9 @@ PipelineResult Pipeline::run(const Grid& grid, const Query& query, const Deadlin
   r.stats["makespan"] = makespan;
   r.stats["sum_of_costs"] = soc;
   r.stats["length"] = length;
-  r.validated = r.validation.ok();
 
-  if (!r.validation.ok()) {
-    r.status = Status{Code::InvalidPlan, describe_failure(r.validation), "validate"};
+  if (!validated) {
+    // r.status says why
   } else if (!r.raw.reached_goals) {
     std::size_t away = 0;
     if (!r.raw.configs.empty())

@@ -40,6 +40,25 @@ std::string read_log_level(const Params& p, const std::string& fallback) {
   return level;
 }
 
+// The one-way lanes of [pipeline]: one_way_corridors, lane_rows, lane_columns.
+Lanes read_lanes(const Params& p) {
+  const bool on = p.get_bool("one_way_corridors", false);
+  std::int64_t count[2] = {1, 1};
+  const char* keys[2] = {"lane_rows", "lane_columns"};
+  for (int k = 0; k < 2; ++k) {
+    if (!p.has(keys[k])) continue;
+    if (!on) p.fail(keys[k], "needs one_way_corridors = true");
+    count[k] = p.get_int(keys[k], 1);
+    if (count[k] < 0 || count[k] > 1000000) p.fail(keys[k], "must be in 0 .. 1000000 (0: corridor by corridor)");
+  }
+  return Lanes::of(on, int(count[0]), int(count[1]));
+}
+
+// Keys a stage table may no longer hold, and where they went.
+bool moved_to_pipeline(const std::string& key) {
+  return key == "one_way_corridors" || key == "lane_rows" || key == "lane_columns";
+}
+
 // Reads [pipeline]; returns the stage ids in order.
 std::vector<std::string> read_settings(const Params& p, PipelineSettings& s, Registry& registry,
                                        const std::string& source) {
@@ -50,6 +69,7 @@ std::vector<std::string> read_settings(const Params& p, PipelineSettings& s, Reg
   s.time_limit = p.get_double("time_limit", s.time_limit);
   if (!(s.time_limit > 0.0)) p.fail("time_limit", "must be positive (seconds)");
   s.log_level = read_log_level(p, s.log_level);
+  s.lanes = read_lanes(p);
   const std::filesystem::path base = std::filesystem::path(source).parent_path();
   for (const std::string& dir : p.get_strings("plugin_path")) {
     const std::filesystem::path folder =
@@ -78,13 +98,17 @@ void configure_stage(Stage& stage, const Params& params, const std::string& leve
                                        stage.type + "' threw while configuring");
   }
   if (!st.ok()) throw Error(st.code, params.where("type") + ": " + stage.id + ": " + st.message);
-  for (const std::string& key : params.unread_keys())
+  for (const std::string& key : params.unread_keys()) {
+    if (moved_to_pipeline(key))
+      params.fail(key, "one-way lanes belong to the problem: set one_way_corridors, lane_rows and "
+                       "lane_columns in [pipeline], for every stage and the validator alike");
     params.fail(key, "unknown key (plugin '" + stage.type + "' does not read it)");
+  }
 }
 
 }  // namespace
 
-std::unique_ptr<Pipeline::Impl> build_pipeline(const std::string& text, const std::string& source,
+std::unique_ptr<PipelineAccess::Impl> build_pipeline(const std::string& text, const std::string& source,
                                                Registry& registry,
                                                const std::vector<std::string>& foreign_tables) {
   auto doc = std::make_shared<toml::table>();
@@ -93,7 +117,7 @@ std::unique_ptr<Pipeline::Impl> build_pipeline(const std::string& text, const st
   } catch (const toml::parse_error& e) {
     config_error(e.source(), source, std::string(e.description()));
   }
-  auto impl = std::make_unique<Pipeline::Impl>();
+  auto impl = std::make_unique<PipelineAccess::Impl>();
   impl->source = source;
   const toml::table* top = (*doc)["pipeline"].as_table();
   if (!top) config_error(doc->source(), source, "missing [pipeline] table");

@@ -1,6 +1,7 @@
 #pragma once
 // Inside the framework: the configured stages of a Pipeline.
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,9 +30,14 @@ struct Pipeline::Impl {
   bool has_graph_stage = false;  // false: the built-in MovingAI source
 };
 
+// Names Pipeline's private state for the framework's own files.
+struct PipelineAccess {
+  using Impl = Pipeline::Impl;
+};
+
 // Parses the TOML text and configures every stage (pipeline_builder.cpp).
 // Tables named in `foreign_tables` belong to someone else and are skipped.
-std::unique_ptr<Pipeline::Impl> build_pipeline(const std::string& toml, const std::string& source,
+std::unique_ptr<PipelineAccess::Impl> build_pipeline(const std::string& toml, const std::string& source,
                                                Registry& registry,
                                                const std::vector<std::string>& foreign_tables = {});
 
@@ -42,6 +48,27 @@ std::string describe_failure(const ValidationReport& v);
 // Starts must stay starts; goals must be reached when `reached_goals`.
 std::string check_endpoints(const Grid& grid, const Query& q, const std::vector<Trajectory>& trajs,
                             bool reached_goals);
+// The query the stages see: `query` with the pipeline's lanes, fitted to the
+// grid, unless it brings its own.
+Query with_lanes(const Grid& grid, const Query& query, const Lanes& lanes);
+
+// What a whole run or a window adds to the one stage loop.
+struct StageChecks {
+  // After the generator's own contract is checked: what else is wrong with
+  // its plan ("" if nothing); may shorten it (a window's commit).
+  std::function<std::string(DiscretePlan&)> plan;
+  // The problem the smoothers and resolvers see (default: the generator's).
+  const Problem* later = nullptr;
+  // After each smoother and resolver: what is wrong with the trajectories.
+  std::function<std::string(const std::vector<Trajectory>&)> trajectories;
+};
+
+// The one stage loop: every stage in order, then the validator, each after a
+// deadline check, with stats under the stage's prefix and a timing each.
+// Returns true iff every stage ran and the plan validated; otherwise
+// r.status says why (Timeout or Cancelled past the deadline).
+bool run_stages(std::vector<Stage>& stages, const Problem& problem, const Deadline& deadline,
+                const StageChecks& checks, PipelineResult& r);
 
 // Runs one plugin call; turns exceptions into a Status naming the stage.
 template <class F>

@@ -28,65 +28,38 @@ PipelineResult Pipeline::run_window(const Grid& grid, const Query& query, int co
     r.status = Status::error(e.code(), e.what());
     return finish();
   }
-  const Problem problem{grid, query};
+  const Query q = with_lanes(grid, query, impl_->settings.lanes);
+  const Problem problem{grid, q};
   // The query the later stages see: the committed window, ending on its last
   // configuration.
-  Query kept = query;
+  Query kept = q;
   kept.horizon = commit;
   const Problem kept_problem{grid, kept};
-  bool have_trajectories = false;
-  for (Stage& s : impl_->stages) {
-    const auto t0 = Clock::now();
-    Status st;
-    if (s.kind == PluginKind::Generator) {
-      auto* g = static_cast<ConfigurationGenerator*>(s.plugin.get());
-      st = guarded(s.id, s.type, [&] { return g->generate(problem, r.raw, deadline, r.stats); });
-      if (st.ok() && (r.raw.configs.empty() || r.raw.configs.front() != query.starts ||
-                      r.raw.steps() < commit))
-        st = Status{Code::PluginError,
-                    "generator returned " + std::to_string(r.raw.steps()) + " steps for a window of " +
-                        std::to_string(commit) + " (or its first configuration is not the starts)",
-                    s.id};
-      if (st.ok()) {
-        if (cut) commit = std::clamp(cut(r.raw), 1, commit);
-        kept.horizon = commit;
-        r.raw.configs.resize(std::size_t(commit) + 1);
-        for (const Configuration& c : r.raw.configs)
-          if (c.size() != query.size()) st = Status{Code::PluginError, "configuration size", s.id};
-        kept.goals = r.raw.configs.back();
-        r.raw.reached_goals = true;  // of the kept window
-      }
-    } else {
-      if (!have_trajectories) {
-        r.trajectories = to_trajectories(grid, r.raw, query.start_time);
-        have_trajectories = true;
-      }
-      st = run_trajectory_stage(s, kept_problem, r.raw, r.trajectories, r.stats, deadline);
-      if (st.ok())
-        for (std::size_t i = 0; i < r.trajectories.size(); ++i)
-          if (r.trajectories[i].end_time() > query.start_time + commit + 1e-9)
-            st = Status{Code::PluginError,
-                        "agent " + std::to_string(i) + " ends after the committed window", s.id};
-    }
-    r.timings.push_back({s.id, ms_since(t0)});
-    if (!st.ok()) {
-      r.status = st;
-      return finish();
-    }
-  }
-  if (!have_trajectories) r.trajectories = to_trajectories(grid, r.raw, query.start_time);
 
+  StageChecks checks;
+  checks.later = &kept_problem;
+  // The generator plans exactly the horizon (its configurations' sizes are
+  // checked before this); the window keeps the first `commit` steps.
+  checks.plan = [&](DiscretePlan& raw) -> std::string {
+    if (raw.steps() != q.horizon)
+      return "generator returned " + std::to_string(raw.steps()) + " steps for a window of " +
+             std::to_string(q.horizon) + " (a window plans exactly its horizon)";
+    if (cut) commit = std::clamp(cut(raw), 1, commit);
+    kept.horizon = commit;
+    raw.configs.resize(std::size_t(commit) + 1);
+    kept.goals = raw.configs.back();
+    raw.reached_goals = true;  // of the kept window
+    return {};
+  };
+  checks.trajectories = [&](const std::vector<Trajectory>& trajs) -> std::string {
+    for (std::size_t i = 0; i < trajs.size(); ++i)
+      if (trajs[i].end_time() > q.start_time + commit + 1e-9)
+        return "agent " + std::to_string(i) + " ends after the committed window";
+    return {};
+  };
   // Every agent is on a cell centre at both ends of the window and sits
   // still outside it, so checking each window alone checks the whole run.
-  const auto t0 = Clock::now();
-  std::vector<double> radii;
-  for (const Agent& a : query.agents) radii.push_back(a.radius);
-  r.validation = validate(grid, r.trajectories, radii);
-  r.timings.push_back({"validate", ms_since(t0)});
-  if (!r.validation.ok())
-    r.status = Status{Code::InvalidPlan, describe_failure(r.validation), "validate"};
-  else
-    r.solved = true;
+  r.solved = run_stages(impl_->stages, problem, deadline, checks, r);
   return finish();
 }
 

@@ -51,20 +51,11 @@ class RandomTaskSource : public TaskSource {
   }
   Status start(const TaskSourceContext& c) override {
     rng_.seed(c.seed * 0x9E3779B97F4A7C15ull + 0x7A5C);
-    const std::vector<int> comp = connected_components(*c.grid);
-    std::vector<std::size_t> size;
-    for (int l : comp)
-      if (l >= 0) {
-        if (size.size() <= std::size_t(l)) size.resize(std::size_t(l) + 1, 0);
-        ++size[std::size_t(l)];
-      }
-    if (size.empty()) return Status::error(Code::InputError, "random tasks: the map has no free cell");
-    const int largest = int(std::max_element(size.begin(), size.end()) - size.begin());
+    const std::vector<CellId> largest = largest_component(*c.grid);  // ascending
+    if (largest.empty()) return Status::error(Code::InputError, "random tasks: the map has no free cell");
     for (CellId s : station_cells(c.map_path, *c.grid))
-      if (comp[s] == largest) cells_.push_back(s);
-    if (cells_.empty())
-      for (CellId id = 0; id < CellId(c.grid->size()); ++id)
-        if (comp[id] == largest) cells_.push_back(id);
+      if (std::binary_search(largest.begin(), largest.end(), s)) cells_.push_back(s);
+    if (cells_.empty()) cells_ = largest;
     return Status::success();
   }
   Status release(std::int64_t, std::size_t, std::size_t open, std::vector<Task>& out) override {

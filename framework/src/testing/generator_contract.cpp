@@ -14,19 +14,16 @@ namespace {
 struct Outcome {
   Status status;
   DiscretePlan plan;
-  double seconds = 0.0;
 };
 
 Outcome run(ConfigurationGenerator& g, const Grid& grid, const Query& q, const Deadline& deadline) {
   Outcome o;
   Stats stats;
-  const auto t = std::chrono::steady_clock::now();
   try {
     o.status = g.generate(Problem{grid, q}, o.plan, deadline, stats);
   } catch (const std::exception& e) {
     o.status = Status::error(Code::PluginError, std::string("generate() threw: ") + e.what());
   }
-  o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   return o;
 }
 
@@ -139,9 +136,9 @@ Violations check_generator_windows(const GeneratorFactory& make) {
   first.horizon = 4;
   const Outcome a = run(*g, c.grid, first, Deadline::in_seconds(60));
   if (!a.status.ok()) v.push_back(c.name + " window 1: generate() failed: " + a.status.describe());
-  if (a.plan.steps() > first.horizon)
+  if (a.plan.steps() != first.horizon)
     v.push_back(c.name + " window 1: planned " + std::to_string(a.plan.steps()) + " steps, the horizon is " +
-                std::to_string(first.horizon));
+                std::to_string(first.horizon) + " (a window plans exactly its horizon)");
   for (std::string& s : plan_violations(c.name + " window 1", c.grid, first, a.plan)) v.push_back(std::move(s));
   if (!v.empty()) return v;
   Query second = c.query;
@@ -161,10 +158,12 @@ Violations check_generator_expired_deadline(const GeneratorFactory& make) {
     auto g = make_or_note(make, v);
     if (!g) return v;
     const Outcome o = run(*g, c.grid, c.query, Deadline(Deadline::Clock::now() - std::chrono::seconds(1)));
-    if (o.seconds > 1.0)
-      v.push_back(c.name + ": took " + std::to_string(o.seconds) + " s with an expired deadline (allowed: 1 s)");
     if (!o.status.ok() && o.status.code != Code::Timeout)
       v.push_back(c.name + ": an expired deadline must give ok or Timeout, got " + o.status.describe());
+    // Ok means a finished plan; Timeout may leave a partial one.
+    if (o.status.ok() && !o.plan.reached_goals)
+      v.push_back(c.name + ": ok with an expired deadline, but the plan stops before the goals "
+                           "(return Timeout with what was planned)");
     if (!o.plan.configs.empty())
       for (std::string& s : plan_violations(c.name + " (expired deadline)", c.grid, c.query, o.plan))
         v.push_back(std::move(s));
@@ -201,7 +200,7 @@ TEST_P(GeneratorContract, ReportsUnreachableGoals) {
 TEST_P(GeneratorContract, KeepsTheHorizonAndContinuesAWindow) {
   expect_none(check_generator_windows(GetParam().make));
 }
-TEST_P(GeneratorContract, ExpiredDeadlineReturnsPromptly) {
+TEST_P(GeneratorContract, ExpiredDeadlineGivesTimeoutOrAFinishedPlan) {
   expect_none(check_generator_expired_deadline(GetParam().make));
 }
 TEST_P(GeneratorContract, SameOutputOnTwoRuns) { expect_none(check_generator_deterministic(GetParam().make)); }

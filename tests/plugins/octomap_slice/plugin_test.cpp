@@ -101,6 +101,20 @@ TEST_F(OctomapSlicePlugin, MapPathIsUsedWithoutFile) {
   EXPECT_EQ(grid.size() - grid.free_count(), 88u + 9u);
 }
 
+TEST_F(OctomapSlicePlugin, AnInflationThatLeavesNoFreeCellIsAnInputError) {
+  TempDir dir;
+  ASSERT_TRUE(Room::build()->writeBinary(dir.file("room.bt")));
+  Grid grid;
+  ASSERT_TRUE(build("z_min = 0.1\nz_max = 1.8\ninflate = 0.2\n", grid, dir.file("room.bt")).ok());
+  EXPECT_GT(grid.free_count(), 0u);
+  Grid none;
+  const Status st = build("z_min = 0.1\nz_max = 1.8\ninflate = 5.0\n", none, dir.file("room.bt"));
+  EXPECT_EQ(st.code, Code::InputError) << st.message;
+  EXPECT_NE(st.message.find("no free cell"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("after inflating by 5 m"), std::string::npos) << st.message;
+  EXPECT_EQ(none.size(), 0u);  // the caller's grid is left as it was
+}
+
 TEST_F(OctomapSlicePlugin, EveryParameterIsRead) {
   TempDir dir;
   ASSERT_TRUE(Room::build()->writeBinary(dir.file("room.bt")));

@@ -184,14 +184,11 @@ TEST_F(SliceCommand, FlagMistakesAreUsageErrorsInOneShortLine) {
   }
 }
 
-TEST_F(SliceCommand, HugeInflationIsBoundedAndBlocksEverything) {
-  TempDir out;
-  const CliRun r = taut("slice --octomap '" + kGeb079 + "' --z-min 0.1 --z-max 1.8 --inflate 1e6 --out '" +
-                        out.file("f.map") + "'");
-  ASSERT_EQ(r.code, 0) << r.err;
-  const Grid g = read_movingai_map(out.file("f.map"));
-  EXPECT_EQ(g.width(), 487);
-  EXPECT_EQ(g.free_count(), 0u);
+TEST_F(SliceCommand, AnInflationThatLeavesNoFreeCellIsRefused) {
+  // Bounded (it returns), but a map with no free cell is refused: exit 30,
+  // one line naming the inflation, nothing written.
+  expect_failure("--octomap '" + kGeb079 + "' --z-min 0.1 --z-max 1.8 --inflate 1e6", 30,
+                 "no free cell in the band [0.1, 1.8) m after inflating by 1000000 m");
 }
 
 // Old F.map, F.json and F.pgm, and a folder named F.yaml: the slice cannot

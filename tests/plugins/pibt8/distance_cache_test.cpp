@@ -97,36 +97,49 @@ TEST(Pibt8DistanceCache, PrefetchStopsAtTheDeadline) {
 TEST(Pibt8DistanceCache, PrefetchStopsWhenCancelled) {
   std::vector<taut::CellId> goals, starts;
   spread_query(goals, starts, 64);
-  std::atomic<bool> cancel{false};
-  DistanceCache cache;
-  cache.attach(warehouse(), 8);
-  cache.begin_query();
-  std::atomic<int> searched{0};
-  cache.before_search = [&](taut::CellId) {
-    if (++searched == 3) cancel = true;
-  };
-  const taut::Status st =
-      cache.prefetch(goals, starts, 2, taut::Deadline(taut::Deadline::Clock::time_point::max(), &cancel));
-  EXPECT_EQ(st.code, taut::Code::Cancelled) << st.message;
-  EXPECT_LT(searched.load(), 64);
-}
-
-TEST(Pibt8DistanceCache, OutOfMemoryOnAWorkerThreadIsAStatus) {
-  std::vector<taut::CellId> goals, starts;
-  spread_query(goals, starts, 64);
-  for (unsigned threads : {1u, 2u, 4u}) {
+  for (unsigned threads : {1u, 2u}) {
+    std::atomic<bool> cancel{true};
     DistanceCache cache;
     cache.attach(warehouse(), 8);
     cache.begin_query();
-    std::atomic<int> searched{0};
-    cache.before_search = [&](taut::CellId) {
-      if (++searched == 20) throw std::bad_alloc();
-    };
     const taut::Status st =
-        cache.prefetch(goals, starts, threads, taut::Deadline::never());
-    EXPECT_EQ(st.code, taut::Code::OutOfMemory) << st.message;
-    EXPECT_NE(st.message.find("distance tables"), std::string::npos);
+        cache.prefetch(goals, starts, threads, taut::Deadline(taut::Deadline::Clock::time_point::max(), &cancel));
+    EXPECT_EQ(st.code, taut::Code::Cancelled) << st.message;
+    std::size_t expanded = 0;
+    for (const taut::CellId g : goals) {
+      bool built = false;
+      expanded += cache.get(g, built).expanded();
+    }
+    EXPECT_EQ(expanded, 0u);  // no table was searched
   }
+}
+
+TEST(Pibt8DistanceCache, RelieveDropsOldTablesThenForgetsTheBiggestSearches) {
+  std::vector<taut::CellId> goals, starts;
+  spread_query(goals, starts, 64);
+  DistanceCache cache;
+  cache.attach(warehouse(), 8);
+  cache.begin_query();
+  ASSERT_TRUE(cache.prefetch(goals, starts, 1, taut::Deadline::never()).ok());
+  const std::size_t held = cache.bytes();
+  std::vector<std::uint32_t> before;
+  for (std::size_t i = 0; i < goals.size(); ++i) {
+    bool built = false;
+    before.push_back(cache.get(goals[i], built).at(starts[i]));
+  }
+  EXPECT_TRUE(cache.relieve(held));  // within the budget: nothing to do
+  EXPECT_EQ(cache.resets(), 0u);
+  EXPECT_TRUE(cache.relieve(held / 2));
+  EXPECT_GT(cache.resets(), 0u);
+  EXPECT_LE(cache.bytes(), held / 4);
+  // Searched again when asked, to the same values.
+  for (std::size_t i = 0; i < goals.size(); ++i) {
+    bool built = false;
+    EXPECT_EQ(cache.get(goals[i], built).at(starts[i]), before[i]) << i;
+    EXPECT_FALSE(built);
+  }
+  // Grown past a budget it was just reset to: the working set does not fit.
+  EXPECT_FALSE(cache.relieve(held / 64));
 }
 
 TEST(Pibt8DistanceCache, DefaultThreadCountFollowsTheCpuAffinity) {
@@ -144,24 +157,59 @@ TEST(Pibt8DistanceCache, DefaultThreadCountFollowsTheCpuAffinity) {
   EXPECT_EQ(taut::pibt8::available_cpus(), unsigned(CPU_COUNT(&saved)));
 }
 
-TEST(Pibt8DistanceCache, AQueryWhoseTablesCannotFitIsRefusedUpFront) {
-  const taut::Query q = taut::random_query(warehouse(), 40, 0.35, 3, 8);
+// The budget holds what the tables hold, not what they might: on a 1500 x
+// 700 open map 300 agents' open tables might each reach 5 bytes a cell (1.5
+// GB together), yet searched only where the agents go they fit in 256 MB.
+// A budget below what one table holds before it searches refuses the query.
+TEST(Pibt8DistanceCache, TheBudgetIsOnWhatTheTablesHoldNotOnTheWorstCase) {
+  const taut::Grid open(1500, 700);
+  const taut::Query q = taut::random_query(open, 300, 0.35, 4, 8);
   taut::pibt8::Pibt8Options opt;
-  // 40 open tables of 39,483 cells are estimated at 40 * 5 * 39,483 bytes
-  // = 7.5 MB.
-  opt.table_cache_mb = 6.0;
+  opt.search = taut::pibt8::Search::None;
+  opt.table_cache_mb = 256.0;
+  ASSERT_GT(300.0 * 5 * open.size(), 5 * opt.table_cache_mb * 1048576) << "the worst case no longer dwarfs the budget";
   taut::pibt8::Pibt8Generator gen(opt);
   taut::DiscretePlan plan;
   taut::Stats stats;
-  const taut::Status st = gen.generate({warehouse(), q}, plan, taut::Deadline::never(), stats);
-  EXPECT_EQ(st.code, taut::Code::OutOfMemory);
-  EXPECT_NE(st.message.find("table_cache_mb = 6"), std::string::npos) << st.message;
-  EXPECT_EQ(gen.cache().tables(), 0u);
-  opt.table_cache_mb = 8.0;
-  taut::pibt8::Pibt8Generator roomy(opt);
-  ASSERT_TRUE(roomy.generate({warehouse(), q}, plan, taut::Deadline::never(), stats).ok());
-  EXPECT_LE(roomy.cache().bytes(), std::size_t(8.0 * 1048576));
-  expect_valid_plan(warehouse(), q, plan, 8);
+  const taut::Status st = gen.generate({open, q}, plan, taut::Deadline::never(), stats);
+  ASSERT_TRUE(st.ok()) << st.describe();
+  EXPECT_TRUE(plan.reached_goals);
+  EXPECT_LE(gen.cache().bytes(), std::size_t(opt.table_cache_mb * 1048576));
+  expect_valid_plan(open, q, plan, 8);
+
+  opt.table_cache_mb = 0.02;  // 20 KB: one table's tile index alone takes 32 KB here
+  taut::pibt8::Pibt8Generator tiny(opt);
+  const taut::Status refused = tiny.generate({open, q}, plan, taut::Deadline::never(), stats);
+  EXPECT_EQ(refused.code, taut::Code::OutOfMemory) << refused.describe();
+  EXPECT_NE(refused.message.find("table_cache_mb = 0"), std::string::npos) << refused.message;
+  EXPECT_EQ(tiny.cache().tables(), 0u);
+}
+
+// Under pressure the tables are searched again, not refused: a budget that
+// holds what this query's tables hold after one step but not all they grow
+// to while planning gives the same plan as a roomy one.
+TEST(Pibt8DistanceCache, UnderPressureTablesAreSearchedAgainToTheSamePlan) {
+  // 1,200 agents: crowds push agents off their ways, so the tables grow
+  // after the first step (about 30 MB then, 35 MB at the end).
+  const taut::Query q = taut::random_query(warehouse(), 1200, 0.35, 5, 8);
+  taut::pibt8::Pibt8Options opt;
+  opt.search = taut::pibt8::Search::None;
+  taut::DiscretePlan want, got;
+  taut::Stats stats;
+  opt.max_steps = 1;
+  ASSERT_TRUE(taut::pibt8::Pibt8Generator(opt).generate({warehouse(), q}, got, taut::Deadline::never(), stats).ok());
+  const double first_step_mb = stats.at("distance_table_mb");
+  opt.max_steps = 0;
+  ASSERT_TRUE(taut::pibt8::Pibt8Generator(opt).generate({warehouse(), q}, want, taut::Deadline::never(), stats).ok());
+  const double peak_mb = stats.at("distance_table_mb");
+  EXPECT_EQ(stats.at("distance_table_resets"), 0.0);
+  ASSERT_GT(peak_mb, 1.1 * first_step_mb) << "the plan no longer grows its tables after its first step";
+  opt.table_cache_mb = (first_step_mb + peak_mb) / 2;
+  taut::pibt8::Pibt8Generator tight(opt);
+  const taut::Status st = tight.generate({warehouse(), q}, got, taut::Deadline::never(), stats);
+  ASSERT_TRUE(st.ok()) << st.describe();
+  EXPECT_GT(stats.at("distance_table_resets"), 0.0);
+  EXPECT_EQ(got.configs, want.configs);
 }
 
 }  // namespace

@@ -41,24 +41,29 @@ TEST(Pibt8EagerTables, CompleteTablesAndTheSamePlanAsLazyOnes) {
 }
 
 TEST(Pibt8EagerTables, TheBudgetCountsCompleteTablesPlusOneOpenSearchPerThread) {
-  // 40 goals on 321 x 123 = 39,483 cells: lazy, 40 open searches at 5 bytes
-  // per cell (7.5 MB); eager on one thread, 40 complete tables at 2 bytes per
-  // cell plus one open search (3.2 MB).
+  // 40 goals on 321 x 123 = 39,483 cells: eager on one thread, 40 complete
+  // tables at 2 bytes per cell plus one open search (3.2 MB), refused in 3 MB;
+  // lazy, only what the searches hold (far below 40 open searches at 5 bytes
+  // per cell, 7.5 MB), so both fit in 4 MB.
   const taut::Query q = taut::random_query(warehouse(), 40, 0.35, 3, 8);
   taut::pibt8::Pibt8Options opt;
   opt.search = taut::pibt8::Search::None;
   opt.table_threads = 1;
-  opt.table_cache_mb = 4.0;
-  taut::pibt8::Pibt8Generator lazy(opt);
+  opt.eager_tables = true;
+  opt.table_cache_mb = 3.0;
   taut::DiscretePlan plan;
   taut::Stats stats;
-  EXPECT_EQ(lazy.generate({warehouse(), q}, plan, taut::Deadline::never(), stats).code,
+  taut::pibt8::Pibt8Generator cramped(opt);
+  EXPECT_EQ(cramped.generate({warehouse(), q}, plan, taut::Deadline::never(), stats).code,
             taut::Code::OutOfMemory);
-  opt.eager_tables = true;
-  taut::pibt8::Pibt8Generator eager(opt);
-  ASSERT_TRUE(eager.generate({warehouse(), q}, plan, taut::Deadline::never(), stats).ok());
-  EXPECT_LE(eager.cache().bytes(), std::size_t(4.0 * 1048576));
-  expect_valid_plan(warehouse(), q, plan, 8);
+  opt.table_cache_mb = 4.0;
+  for (bool eager : {true, false}) {
+    opt.eager_tables = eager;
+    taut::pibt8::Pibt8Generator gen(opt);
+    ASSERT_TRUE(gen.generate({warehouse(), q}, plan, taut::Deadline::never(), stats).ok()) << eager;
+    EXPECT_LE(gen.cache().bytes(), std::size_t(4.0 * 1048576));
+    expect_valid_plan(warehouse(), q, plan, 8);
+  }
 }
 
 }  // namespace

@@ -137,10 +137,35 @@ TEST(LacamStar, NeverWorseLegalAndDeterministicOnARealMap) {
   EXPECT_LE(plan_cost(grid, q, a), plan_cost(grid, q, first));
   EXPECT_EQ(sa.at("lacam_cost"), plan_cost(grid, q, a));
   EXPECT_EQ(sa.at("raw_sum_of_costs"), plan_sum_of_costs(q, a));
-  EXPECT_GE(sa.at("first_solution_ms"), 0.0);
+  // The first solution is timed within the search, before its improvements.
+  EXPECT_LE(sa.at("first_solution_ms"), sa.at("pibt_ms"));
   EXPECT_LE(sa.at("lacam_cost_bound"), sa.at("lacam_cost"));
   EXPECT_GT(sa.at("lacam_cost_bound"), 0);
   EXPECT_EQ(sa.at("improvements") > 0, sa.at("lacam_cost") < sa.at("lacam_first_cost"));
+}
+
+TEST(LacamStar, CostsAndLengthsTellDiagonalsByCoordinatesOnATwoWideMap) {
+  // On a 2 x 7 map a move from (1, y) to (0, y + 1) changes the cell id by
+  // 1, as an orthogonal step does: costs and lengths must not be fooled. The
+  // agent's only shortest way takes one such diagonal.
+  const taut::Grid grid(2, 7);
+  taut::Query q = query_of(grid, {{{1, 0}, {0, 6}}}, 0.35);
+  taut::DiscretePlan plan;
+  taut::Stats stats;
+  ASSERT_TRUE(Pibt8Generator(anytime_options(20000)).generate({grid, q}, plan, taut::Deadline::never(), stats).ok());
+  expect_valid_plan(grid, q, plan, 8);
+  double length = 0.0;
+  bool down_left = false;
+  for (int k = 1; k <= plan.steps(); ++k)
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const CellId a = plan.configs[k - 1][i], b = plan.configs[k][i];
+      const int dx = grid.x_of(b) - grid.x_of(a), dy = grid.y_of(b) - grid.y_of(a);
+      length += (dx != 0 && dy != 0) ? std::sqrt(2.0) : (dx != 0 || dy != 0) ? 1.0 : 0.0;
+      down_left = down_left || (dx != 0 && dy != 0 && std::abs(int(b) - int(a)) == 1);
+    }
+  ASSERT_TRUE(down_left) << "the plan no longer makes the move this test is about";
+  EXPECT_EQ(stats.at("lacam_cost"), plan_cost(grid, q, plan));
+  EXPECT_NEAR(stats.at("raw_length"), length, 1e-9);
 }
 
 TEST(LacamStar, ParametersAreReadAndChecked) {

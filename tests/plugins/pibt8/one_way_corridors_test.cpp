@@ -170,11 +170,11 @@ TEST(Pibt8OneWayCorridors, LanesThatCutTheMapAreRefused) {
   EXPECT_LE(first.x_of(cut), 4);
 
   taut::pibt8::Pibt8Options opt;
-  opt.one_way_corridors = true;
   opt.search = taut::pibt8::Search::None;
   taut::pibt8::Pibt8Generator gen(opt);
   taut::Query q = query_of(g, {{{5, 0}, {7, 2}}}, 0.35);
   q.horizon = 5;
+  q.lanes = Lanes{1, 1};
   taut::DiscretePlan plan;
   taut::Stats stats;
   const taut::Status st = gen.generate({g, q}, plan, taut::Deadline::never(), stats);
@@ -204,14 +204,12 @@ void expect_plans_keep_to_the_lanes(int band, int connectivity, bool straight) {
   const taut::Grid& g = warehouse();
   const Lanes lanes = band > 0 ? Lanes{band, band} : alternating(g);
   taut::pibt8::Pibt8Options opt;
-  opt.one_way_corridors = true;
-  opt.guide.lane_rows = band;
-  opt.guide.lane_columns = band;
   opt.connectivity = connectivity;
   opt.straight = straight;
   opt.search = taut::pibt8::Search::None;
   taut::pibt8::Pibt8Generator windowed(opt);
   taut::Query q = taut::random_query(g, 400, 0.35, 5, 8);
+  q.lanes = Lanes::of(true, band, band);  // the problem's lanes, as a pipeline gives them
   for (int w = 0; w < 20; ++w) {
     q.horizon = 5;
     taut::DiscretePlan plan;
@@ -223,7 +221,8 @@ void expect_plans_keep_to_the_lanes(int band, int connectivity, bool straight) {
   }
   opt.search = taut::pibt8::Search::Lacam;
   taut::pibt8::Pibt8Generator oneshot(opt);
-  const taut::Query q1 = taut::random_query(g, 200, 0.35, 9, 8);
+  taut::Query q1 = taut::random_query(g, 200, 0.35, 9, 8);
+  q1.lanes = q.lanes;
   taut::DiscretePlan plan;
   taut::Stats stats;
   ASSERT_TRUE(oneshot.generate({g, q1}, plan, taut::Deadline::never(), stats).ok());

@@ -2,6 +2,8 @@
 // configured radius, in 8- and 4-connected mode.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <tuple>
 
 #include "pibt8.hpp"
@@ -341,22 +343,22 @@ TEST(Pibt8Params, BadValuesAreConfigErrorsNamingTheKey) {
   expect_config_error("search_mb = 0", "search_mb");
   expect_config_error("clearing = 1", "clearing");
   expect_config_error("fallback_steps = -1", "fallback_steps");
-  expect_config_error("one_way_corridors = 1", "one_way_corridors");
-  expect_config_error("lane_rows = -1", "lane_rows");
-  expect_config_error("lane_columns = -3", "lane_columns");
-  // Corridor by corridor (0) is a rule of the moves; the soft lane cost needs bands.
-  expect_config_error("guidance_one_way = 1.0\nlane_rows = 0", "lane_rows");
-  expect_config_error("guidance_one_way = 1.0\nlane_columns = 0", "lane_columns");
+  // The soft lane cost's bands (the hard lanes are the problem's).
+  expect_config_error("guidance_lane_rows = 0", "guidance_lane_rows");
+  expect_config_error("guidance_lane_columns = -3", "guidance_lane_columns");
 }
 
-TEST(Pibt8Params, OneWayCorridorsAreRead) {
+TEST(Pibt8Params, GuidanceLaneBandsAreReadAndHardLanesAreNot) {
   Pibt8Generator gen;
-  ASSERT_TRUE(gen.configure(taut::Params::from_toml(
-                                "one_way_corridors = true\nlane_rows = 0\nlane_columns = 4"))
-                  .ok());
-  EXPECT_TRUE(gen.options().one_way_corridors);
-  EXPECT_EQ(gen.options().guide.lane_rows, 0);
+  const taut::Params p = taut::Params::from_toml(
+      "guidance_lane_rows = 2\nguidance_lane_columns = 4\none_way_corridors = true\nlane_rows = 0");
+  ASSERT_TRUE(gen.configure(p).ok());
+  EXPECT_EQ(gen.options().guide.lane_rows, 2);
   EXPECT_EQ(gen.options().guide.lane_columns, 4);
+  // The pipeline refuses what is left unread, naming [pipeline].
+  const auto unread = p.unread_keys();
+  EXPECT_NE(std::find(unread.begin(), unread.end(), "one_way_corridors"), unread.end());
+  EXPECT_NE(std::find(unread.begin(), unread.end(), "lane_rows"), unread.end());
 }
 
 TEST(Pibt8Params, GoodValuesAreRead) {

@@ -163,18 +163,34 @@ TEST(SippStress, NaivePullOf300AgentsOnANonSquareMap) {
             << " fixed by SIPP, " << stats.at("reverted") << " reverted\n";
 }
 
-TEST(SippStress, ShortDeadlineStillEndsValid) {
-  // 50 ms for hundreds of conflicts: whatever SIPP did not reach is reverted.
+TEST(SippStress, ItsOwnBudgetSpentItRevertsTheRestAndEndsValid) {
+  // Ten SIPP expansions for hundreds of conflicts: what SIPP did not reach
+  // goes back to raw moves, and the result is valid.
+  const taut::testing::ResolverCase c = taut::testing::random_case(90, 60, 300, 17);
+  auto sipp = taut::testing::registry_resolver("sipp", "total_expansions = 10", TAUT_PLUGIN_DIR)();
+  std::vector<taut::Trajectory> out = c.input;
+  taut::Stats stats;
+  const taut::Status st = sipp->resolve(c.problem(), c.raw, out, stats, taut::Deadline::never());
+  ASSERT_TRUE(st.ok()) << st.describe();
+  EXPECT_TRUE(taut::validate(c.grid, out, radii(c.query)).ok());
+  EXPECT_GT(stats.at("reverted"), 0.0);
+  EXPECT_EQ(stats.at("conflicts_remaining"), 0.0);
+}
+
+TEST(SippStress, PastTheRunsDeadlineItStopsWithTimeout) {
+  // The run's deadline is not SIPP's to overrun: an expired one (or a raised
+  // cancel flag) gives Timeout, not a repair finished late.
   const taut::testing::ResolverCase c = taut::testing::random_case(90, 60, 300, 17);
   auto sipp = taut::testing::registry_resolver("sipp", "", TAUT_PLUGIN_DIR)();
   std::vector<taut::Trajectory> out = c.input;
   taut::Stats stats;
-  const auto t0 = std::chrono::steady_clock::now();
-  const taut::Status st = sipp->resolve(c.problem(), c.raw, out, stats, taut::Deadline::in_seconds(0.05));
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ASSERT_TRUE(st.ok()) << st.describe();
-  EXPECT_TRUE(taut::validate(c.grid, out, radii(c.query)).ok());
-  EXPECT_LT(s, 2.0);  // the deadline plus the fallback and two validations
+  const taut::Deadline past(taut::Deadline::Clock::now() - std::chrono::seconds(1));
+  taut::Status st = sipp->resolve(c.problem(), c.raw, out, stats, past);
+  EXPECT_EQ(st.code, taut::Code::Timeout) << st.describe();
+  std::atomic<bool> cancel{true};
+  out = c.input;
+  st = sipp->resolve(c.problem(), c.raw, out, stats, taut::Deadline::in_seconds(60, &cancel));
+  EXPECT_EQ(st.code, taut::Code::Cancelled) << st.describe();
 }
 
 }  // namespace

@@ -5,9 +5,11 @@
 // ablation, determinism, budgets and configuration.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "common/random_trajectories.hpp"
+#include "exact_puller.hpp"
 #include "neighbour_check.hpp"
 #include "smooth_helpers.hpp"
 #include "stretch_timing.hpp"
@@ -203,6 +205,28 @@ TEST(ExactPull, ConfigureReadsTheExactKeysAndRejectsBadValues) {
                           "exact = true\nsearch = \"binary\"\n"}) {
     StringPullSmoother t;
     EXPECT_THROW((void)t.configure(taut::Params::from_toml(bad)), taut::Error) << bad;
+  }
+}
+
+// The farthest end a shortcut may reach, by bisection, is the end the
+// linear scan finds, for any waypoint and any frozen times.
+TEST(ExactPull, FarthestEndAgreesWithTheLinearScan) {
+  std::mt19937_64 rng(7);
+  for (int round = 0; round < 200; ++round) {
+    std::vector<Waypoint> w;
+    double t = 0.0;
+    const int n = 2 + int(rng() % 40);
+    for (int k = 0; k < n; ++k) w.push_back({t += 0.5 + double(rng() % 4) * 0.25, 0.0, 0.0});
+    std::vector<double> frozen;
+    for (const Waypoint& p : w)
+      if (rng() % 5 == 0) frozen.push_back(p.t);  // some waypoints stay
+    if (rng() % 4 == 0) frozen.push_back(w[rng() % w.size()].t + 0.1);  // and a time between two
+    std::sort(frozen.begin(), frozen.end());
+    for (int a = 0; a + 1 < n; ++a) {
+      int linear = a + 1;
+      while (linear + 1 < n && !taut::string_pull::frozen_between(frozen, w[a].t, w[linear + 1].t)) ++linear;
+      ASSERT_EQ(taut::string_pull::farthest_end(w, a, frozen), linear) << "round " << round << ", a " << a;
+    }
   }
 }
 

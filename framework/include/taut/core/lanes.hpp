@@ -22,12 +22,13 @@ namespace taut {
 
 struct Lanes {
   static constexpr int kAlternate = -1;  // rows or columns: corridor by corridor
-  int rows = 0;     // rows per band, or kAlternate; 0 (with columns 0): no lanes
-  int columns = 0;  // columns per band, or kAlternate
+  int rows = 0;     // rows per band, or kAlternate; 0: rows are two-way
+  int columns = 0;  // columns per band, or kAlternate; 0: columns are two-way
   // With kAlternate, by row (column): 1 if eastbound (southbound); fit() fills them.
   std::vector<std::uint8_t> row_east, column_south;
 
-  bool on() const { return rows != 0 && columns != 0; }
+  // True iff some corridor is one-way: rows or columns (or both) have lanes.
+  bool on() const { return rows != 0 || columns != 0; }
   bool eastbound(int y) const {
     if (rows > 0) return (y / rows) % 2 == 0;
     return y >= 0 && y < int(row_east.size()) && row_east[std::size_t(y)];
@@ -93,10 +94,12 @@ struct Lanes {
 inline bool against_lane(const Grid& g, const Lanes& lanes, int x, int y, int dx, int dy) {
   if (!lanes.on() || (dx != 0) == (dy != 0)) return false;
   if (dy == 0) {
+    if (lanes.rows == 0) return false;
     const bool corridor = (g.blocked(x, y - 1) && g.blocked(x, y + 1)) ||
                           (g.blocked(x + dx, y - 1) && g.blocked(x + dx, y + 1));
     return corridor && (dx > 0) != lanes.eastbound(y);
   }
+  if (lanes.columns == 0) return false;
   const bool corridor = (g.blocked(x - 1, y) && g.blocked(x + 1, y)) ||
                         (g.blocked(x - 1, y + dy) && g.blocked(x + 1, y + dy));
   return corridor && (dy > 0) != lanes.southbound(x);

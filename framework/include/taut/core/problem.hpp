@@ -9,6 +9,7 @@
 
 #include "taut/core/agent.hpp"
 #include "taut/core/grid.hpp"
+#include "taut/core/lanes.hpp"
 
 namespace taut {
 
@@ -26,6 +27,10 @@ struct Query {
   // so far, so a generator with dynamic priorities (PIBT) carries them over
   // between windows. Empty, or one entry per agent.
   std::vector<std::int32_t> waited;
+  // One-way corridors every stage keeps to and the validator checks (none by
+  // default). A pipeline fills them, fitted to the grid, from its [pipeline]
+  // settings when the query has none.
+  Lanes lanes;
 
   std::size_t size() const { return agents.size(); }
   double max_radius() const;

@@ -20,5 +20,9 @@ TAUT_API Query random_query(const Grid& grid, int agents, double radius, std::ui
 // Component label per cell (-1 for blocked), 8-connected without corner
 // cutting or 4-connected.
 TAUT_API std::vector<int> connected_components(const Grid& grid, int connectivity = 8);
+// The cells of the largest connected component, ascending (of two as large,
+// the one holding the lower cell); empty when no cell is free. Where random
+// agents and tasks are drawn from.
+TAUT_API std::vector<CellId> largest_component(const Grid& grid, int connectivity = 8);
 
 }  // namespace taut

@@ -45,10 +45,12 @@ class TAUT_API Params {
   // Keys present in the table that no get_*/has call has read.
   std::vector<std::string> unread_keys() const;
 
-  struct Impl;
-  explicit Params(std::shared_ptr<Impl> impl);
+  // The framework's way in (src/plugin/params_impl.hpp); plugins have none.
+  friend struct ParamsAccess;
 
  private:
+  struct Impl;
+  explicit Params(std::shared_ptr<Impl> impl);
   std::shared_ptr<Impl> impl_;
 };
 

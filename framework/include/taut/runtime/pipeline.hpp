@@ -7,6 +7,9 @@
 //   time_limit = 60.0      # seconds for the whole run (set_time_limit overrides)
 //   log_level = "warn"
 //   plugin_path = []       # extra plugin folders, relative to the file
+//   one_way_corridors = false  # one-way lanes (taut/core/lanes.hpp) for every stage
+//   lane_rows = 1          # rows per band of the lanes; 0: corridor by corridor
+//   lane_columns = 1       # columns per band, likewise
 //
 //   [generator]            # one table per instance: type plus its keys
 //   type = "pibt8"
@@ -15,11 +18,14 @@
 // Stage kinds must come in the order graph? generator smoother* resolver*.
 // Stages run in order; the first failure stops the run and names the stage.
 // The validator runs last and a plan that fails it is never reported solved.
+// The lanes are the problem's: every stage sees them in query.lanes, and the
+// validator counts a move against a lane as a violation.
 //
 // One deadline per run: deadline() starts it from time_limit (the TOML's, or
 // set_time_limit's, which wins in both directions); build_graph and run take
 // it as it is and stop with Timeout (or Cancelled when its flag is raised)
-// once it has passed, checking before every stage and inside each.
+// once it has passed, checking before every stage, the validator included,
+// and inside each; a stage that returns after the deadline counts as late.
 #include <functional>
 #include <memory>
 #include <string>
@@ -57,6 +63,7 @@ struct PipelineSettings {
   double radius = 0.35;
   double time_limit = 60.0;
   std::string log_level = "warn";
+  Lanes lanes;  // [pipeline] one_way_corridors, lane_rows, lane_columns; none by default
 };
 
 class TAUT_API Pipeline {
@@ -100,9 +107,11 @@ class TAUT_API Pipeline {
                             const Deadline& deadline,
                             const std::function<int(const DiscretePlan&)>& cut = {});
 
-  struct Impl;
+  // The framework's way in (src/runtime/pipeline_impl.hpp).
+  friend struct PipelineAccess;
 
  private:
+  struct Impl;
   explicit Pipeline(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

@@ -16,10 +16,11 @@
 //     validator for the agents' radii;
 //   - a goal walled off from its start is reported (an error status or
 //     reached_goals = false), never claimed;
-//   - a horizon bounds the steps, and a second window from where the first
-//     ended continues legally on the same instance;
-//   - an expired deadline returns promptly (under a second) with a legal
-//     prefix; the plan is the same on two runs.
+//   - a window plans exactly its horizon (query.horizon > 0: that many
+//     steps, no fewer), and a second window from where the first ended
+//     continues legally on the same instance;
+//   - an expired deadline gives Timeout with a legal prefix, or ok with a
+//     finished plan; the plan is the same on two runs.
 #include "taut/plugin/configuration_generator.hpp"
 #include "taut/testing/cases.hpp"
 #include "taut/testing/contract.hpp"

@@ -19,9 +19,10 @@
 //   - most of what smoothing gained is kept: over the cases where a local
 //     repair exists, (raw - repaired) >= kMinGainKept * (raw - smoothed) in
 //     total length; reverting every agent to its raw plan keeps nothing;
-//   - an expired deadline or a raised cancel flag returns promptly (under a
-//     second) with a valid plan; the output is the same on two runs; one
-//     instance resolves several problems in turn.
+//   - an expired deadline or a raised cancel flag gives Timeout (or
+//     Cancelled), whose output the pipeline discards, or ok with a valid
+//     plan; the output is the same on two runs; one instance resolves
+//     several problems in turn.
 #include <memory>
 #include <string>
 

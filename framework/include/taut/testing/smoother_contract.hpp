@@ -12,8 +12,7 @@
 //     agent's goal arrival time;
 //   - every trajectory stays well formed (t strictly increasing), inside the
 //     map, clear of walls for its disk, and within the top speed sqrt(2);
-//   - an expired deadline returns promptly (under a second) and still keeps
-//     all of the above; the output is the same on two runs; one instance
+//   - an expired deadline (ok or Timeout) still keeps all of the above; the output is the same on two runs; one instance
 //     smooths several problems in turn.
 // (A smoother may introduce agent-agent conflicts: a resolver repairs them.)
 #include "taut/plugin/smoother.hpp"
