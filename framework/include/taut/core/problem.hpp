@@ -2,8 +2,7 @@
 // The query, kept apart from the world (the Grid): which agents, where they
 // are now, where they go. A receding-horizon runner asks the same pipeline
 // many queries on one grid: starts are the agents' current cells, goals may
-// change between windows, and `horizon` bounds how many steps one window
-// plans.
+// change between windows, and one window plans exactly `horizon` steps.
 #include <cstdint>
 #include <vector>
 
@@ -18,8 +17,8 @@ struct Query {
   std::vector<CellId> starts;
   std::vector<CellId> goals;
   std::uint64_t seed = 0;
-  // Steps to plan; 0 means "until every agent is at its goal" (up to the
-  // generator's own step cap).
+  // Steps to plan, exactly; 0 means "until every agent is at its goal" (up
+  // to the generator's own step cap).
   int horizon = 0;
   // Time of the first configuration (windows after the first start later).
   double start_time = 0.0;

@@ -19,8 +19,11 @@ class TAUT_API ConfigurationGenerator : public Plugin {
   static constexpr PluginKind kKind = PluginKind::Generator;
   // Fills out.configs (configs[0] == starts) and out.reached_goals. Every
   // consecutive pair of configurations must be a legal, collision-free move
-  // of disks of the agents' radii. On a deadline, return Code::Timeout with
-  // what was planned so far in `out`.
+  // of disks of the agents' radii, and keep to problem.query.lanes (one-way
+  // corridors, taut/core/lanes.hpp) when they are on. A window
+  // (query.horizon > 0) plans exactly `horizon` steps, waiting at goals
+  // reached early: fewer is refused. On a deadline, return Code::Timeout
+  // with what was planned so far in `out`.
   virtual Status generate(const Problem& problem, DiscretePlan& out, const Deadline& deadline,
                           Stats& stats) = 0;
 };

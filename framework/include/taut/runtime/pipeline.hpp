@@ -96,7 +96,7 @@ class TAUT_API Pipeline {
   // `deadline` is the whole run's (see deadline()); it is not shortened.
   PipelineResult run(const Grid& grid, const Query& query, const Deadline& deadline);
   // One receding-horizon window (pipeline_window.cpp): the generator plans
-  // query.horizon (> 0) steps, the first `commit` (1..horizon) of them are
+  // exactly query.horizon (> 0) steps, the first `commit` (1..horizon) of them are
   // kept and only those are smoothed, repaired and validated. The
   // trajectories start at query.start_time on the starts' cell centres and
   // end on the centres of raw.configs.back() (raw is cut to commit steps);
