@@ -162,11 +162,11 @@ TEST_F(Cli, TheExamplePipelinesInTreeStagesAreAValidConfig) {
 TEST_F(Cli, PluginsListsKindsTypesAndRefusedFiles) {
   const CliRun r = taut("plugins --plugin-path " + kMocks);
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_TRUE(std::regex_search(r.output, std::regex("generator\\s+pibt8\\s+1\\s+\\S+taut_pibt8\\.so")))
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("generator\\s+pibt8\\s+2\\s+\\S+taut_pibt8\\.so")))
       << r.output;
-  EXPECT_TRUE(std::regex_search(r.output, std::regex("graph\\s+movingai\\s+1\\s+\\(built-in\\)")));
-  EXPECT_NE(r.output.find("refused " + kMocks + "/taut_mock_bad_abi.so: built for plugin ABI 101"),
-            std::string::npos) << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("graph\\s+movingai\\s+2\\s+\\(built-in\\)")));
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("refused " + kMocks + "/taut_mock_bad_abi\\.so: built for plugin ABI 102\\b")))
+      << r.output;
   EXPECT_NE(r.output.find("undefined symbol"), std::string::npos) << r.output;
 }
 

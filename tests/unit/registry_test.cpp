@@ -6,6 +6,7 @@
 
 #include "common/io_helpers.hpp"
 #include "taut/plugin/configuration_generator.hpp"
+#include "taut/plugin/descriptor.hpp"
 
 namespace {
 
@@ -56,7 +57,7 @@ TEST(Registry, RefusesAWrongAbiVersion) {
   taut::Registry r;
   EXPECT_FALSE(r.load(mock("mock_bad_abi")));
   EXPECT_FALSE(r.has("mock_bad_abi"));
-  EXPECT_NE(reason_for(r, "mock_bad_abi").find("ABI 101"), std::string::npos) << reason_for(r, "bad_abi");
+  EXPECT_NE(reason_for(r, "mock_bad_abi").find("ABI " + std::to_string(taut::kPluginAbiVersion + 100)), std::string::npos) << reason_for(r, "bad_abi");
 }
 
 TEST(Registry, RefusesAForeignBuildFingerprint) {

@@ -17,7 +17,7 @@
 namespace taut {
 
 // Bumped whenever a public interface or the descriptor changes layout.
-inline constexpr std::uint32_t kPluginAbiVersion = 1;
+inline constexpr std::uint32_t kPluginAbiVersion = 2;  // 2: Query::lanes, ValidatorOptions lanes and deadline
 
 extern "C" {
 struct PluginDescriptor {
