@@ -2,13 +2,13 @@
 // The query, kept apart from the world (the Grid): which agents, where they
 // are now, where they go. A receding-horizon runner asks the same pipeline
 // many queries on one grid: starts are the agents' current cells, goals may
-// change between windows, and `horizon` bounds how many steps one window
-// plans.
+// change between windows, and one window plans exactly `horizon` steps.
 #include <cstdint>
 #include <vector>
 
 #include "taut/core/agent.hpp"
 #include "taut/core/grid.hpp"
+#include "taut/core/lanes.hpp"
 
 namespace taut {
 
@@ -17,8 +17,8 @@ struct Query {
   std::vector<CellId> starts;
   std::vector<CellId> goals;
   std::uint64_t seed = 0;
-  // Steps to plan; 0 means "until every agent is at its goal" (up to the
-  // generator's own step cap).
+  // Steps to plan, exactly; 0 means "until every agent is at its goal" (up
+  // to the generator's own step cap).
   int horizon = 0;
   // Time of the first configuration (windows after the first start later).
   double start_time = 0.0;
@@ -26,6 +26,10 @@ struct Query {
   // so far, so a generator with dynamic priorities (PIBT) carries them over
   // between windows. Empty, or one entry per agent.
   std::vector<std::int32_t> waited;
+  // One-way corridors every stage keeps to and the validator checks (none by
+  // default). A pipeline fills them, fitted to the grid, from its [pipeline]
+  // settings when the query has none.
+  Lanes lanes;
 
   std::size_t size() const { return agents.size(); }
   double max_radius() const;
