@@ -175,9 +175,6 @@ TEST_F(Cli, PluginsListsKindsTypesAndRefusedFiles) {
   EXPECT_TRUE(std::regex_search(r.output, std::regex("graph\\s+movingai\\s+2\\s+\\(built-in\\)")));
   EXPECT_TRUE(std::regex_search(r.output, std::regex("refused " + kMocks + "/taut_mock_bad_abi\\.so: built for plugin ABI 102\\b")))
       << r.output;
-  EXPECT_TRUE(std::regex_search(r.output, std::regex("graph\\s+movingai\\s+1\\s+\\(built-in\\)")));
-  EXPECT_NE(r.output.find("refused " + kMocks + "/taut_mock_bad_abi.so: built for plugin ABI 101"),
-            std::string::npos) << r.output;
   // Listing runs no module's code; loading (and so a missing symbol) is --check's.
   EXPECT_EQ(r.output.find("undefined symbol"), std::string::npos) << r.output;
   const CliRun check = taut("plugins --check " + kMocks + "/taut_mock_missing_symbol.so");
