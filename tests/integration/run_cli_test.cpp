@@ -414,3 +414,88 @@ TEST_F(RunCli, OnATerminalTheBarHasAnEtaAndTheSummaryAfterCtrlCStartsOnItsOwnLin
 }
 
 }  // namespace
+
+// What happens on the floor, through the command line: a LoRR 2026 problem's
+// delays, a breakdown from an events file, and the run checked against them.
+namespace {
+
+class RunFloorCli : public RunCli {};
+
+// The summary's lines that a seed fixes (tasks and what happened on the floor).
+std::string deterministic_lines(const std::string& output) {
+  std::string kept;
+  std::size_t at = 0;
+  while (at < output.size()) {
+    const std::size_t end = std::min(output.find('\n', at), output.size());
+    const std::string line = output.substr(at, end - at);
+    if (line.rfind("run: ", 0) == 0 || line.rfind("floor: ", 0) == 0) kept += line + "\n";
+    at = end + 1;
+  }
+  return kept;
+}
+
+const char* kDelayConfig =
+    "\"teamSize\": 6,\n\"agentCounter\": 2,\n\"delayConfig\": {\"seed\": 3, \"minDelay\": 1, \"maxDelay\": 4, "
+    "\"eventModel\": \"bernoulli\", \"pDelay\": 0.05, \"durationModel\": \"uniform\"},\n";
+
+TEST_F(RunFloorCli, AProblemsDelaysRunAndTheExecutedRunValidates) {
+  const std::string p = problem("6\n0\n2\n4\n28\n31\n42\n", "4\n6,56\n10,62\n29,13\n48,3\n", kDelayConfig);
+  const CliRun r = taut("run --problem " + p + " --steps 80 --out " + tmp("run.json") + " --compare-no-delays");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("agentCounter 2"), std::string::npos) << r.output;  // said once
+  EXPECT_NE(r.output.find("floor: "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("floor: 0 delays"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("without delays (same seed): "), std::string::npos) << r.output;
+  const CliRun v = taut("validate " + tmp("run.json"));
+  EXPECT_EQ(v.code, 0) << v.output;
+  // The same seed gives the same run; --delays none gives another.
+  const CliRun again = taut("run --problem " + p + " --steps 80");
+  ASSERT_EQ(again.code, 0) << again.output;
+  ASSERT_FALSE(deterministic_lines(r.output).empty()) << r.output;
+  EXPECT_EQ(deterministic_lines(r.output), deterministic_lines(again.output));
+  const CliRun none = taut("run --problem " + p + " --steps 80 --delays none");
+  ASSERT_EQ(none.code, 0) << none.output;
+  EXPECT_NE(deterministic_lines(r.output), deterministic_lines(none.output));
+}
+
+TEST_F(RunFloorCli, ABreakdownRunValidatesAgainstItsEventsAndAMovingAgentDoesNot) {
+  const std::string p = problem("6\n0\n2\n4\n28\n31\n42\n", "4\n6,56\n10,62\n29,13\n48,3\n", "\"teamSize\": 6,\n");
+  const std::string events = write("events.txt", "# agent 2 stops at step 10 for 20 steps\n10 fail 2 20\n");
+  const CliRun r = taut("run --problem " + p + " --steps 60 --events " + events + " --out " + tmp("run.json"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find(", 1 breakdowns"), std::string::npos) << r.output;
+  const CliRun v = taut("validate " + tmp("run.json") + " --events " + events);
+  EXPECT_EQ(v.code, 0) << v.output;
+  // The check has teeth: an agent that keeps moving after its breakdown fails it.
+  const CliRun plain = taut("run --problem " + p + " --steps 60 --out " + tmp("plain.json"));
+  ASSERT_EQ(plain.code, 0) << plain.output;
+  const std::string moving = write("moving.txt", "10 fail 0 20\n10 fail 1 20\n10 fail 2 20\n10 fail 3 20\n");
+  const CliRun bad = taut("validate " + tmp("plain.json") + " --events " + moving + " --leave-within 0");
+  EXPECT_EQ(bad.code, 11) << bad.output;
+  EXPECT_NE(bad.output.find("moves while broken down"), std::string::npos) << bad.output;
+}
+
+TEST_F(RunFloorCli, BadFloorInputIsOneLineWithFileAndLine) {
+  const std::string p = problem("6\n0\n2\n4\n28\n31\n42\n", "4\n6,56\n10,62\n29,13\n48,3\n", "\"teamSize\": 6,\n");
+  for (const auto& [text, says] :
+       {std::pair<std::string, std::string>{"5 fail 6\n", "events.txt:1: agent 6 is out of range [0, 5]"},
+        {"# x\n5 block 14 0\n", "events.txt:2: column 14 is out of range [0, 13]"},
+        {"-2 fail 1\n", "events.txt:1: step -2 is out of range"},
+        {"5 close 1 1\n", "events.txt:1: unknown event 'close'"},
+        {"5 block 1 1\n", "events.txt:1: taut run does not apply map changes"}}) {
+    const std::string events = write("events.txt", text);
+    expect_clean_failure(taut("run --problem " + p + " --steps 20 --events " + events + outputs()), 30, says);
+  }
+  expect_clean_failure(taut("run --problem " + p + " --steps 20 --delay-prob 1.5" + outputs()), 33,
+                       "--delay-prob 1.5");
+  expect_clean_failure(taut("run --problem " + p + " --steps 20 --delays none --delay-prob 0.1" + outputs()), 33,
+                       "--delay-prob with --delays none");
+  // (problem() rewrites p.json: the bad delayConfig last.)
+  const std::string bad_delays = problem("6\n0\n2\n4\n28\n31\n42\n", "4\n6,56\n10,62\n29,13\n48,3\n",
+                                         "\"teamSize\": 6,\n\"delayConfig\": {\"minDelay\": 5, \"maxDelay\": 2, "
+                                         "\"eventModel\": \"bernoulli\", \"pDelay\": 0.1},\n");
+  expect_clean_failure(taut("run --problem " + bad_delays + " --steps 20" + outputs()), 30,
+                       "minDelay 5 is more than maxDelay 2");
+}
+
+}  // namespace

@@ -82,12 +82,25 @@ TEST(FloorCheck, ABrokenDownAgentMustNotMove) {
   fail.step = 2;
   fail.agent = 0;
   fail.duration = 1;
-  const auto v = check_floor(kGrid, {tr}, kRadius, {fail});
+  FloorCheckOptions stop_at_once;
+  stop_at_once.leave_within = 0.0;
+  const auto v = check_floor(kGrid, {tr}, kRadius, {fail}, stop_at_once);
   ASSERT_EQ(v.size(), 1u);
   EXPECT_EQ(v[0].kind, FloorViolation::Kind::MovedWhileDown);
+  // Down at 1 for 3 steps, stopped within 1: it moves on to time 4, so it is caught.
+  FloorCheckOptions one;
+  one.leave_within = 1.0;
+  fail.step = 1;
+  fail.duration = 3;
+  EXPECT_EQ(check_floor(kGrid, {tr}, kRadius, {fail}, one).size(), 1u);
+  // Given the steps it was committed to (3), it may finish them.
+  FloorCheckOptions committed;
+  committed.leave_within = 3.0;
+  EXPECT_TRUE(check_floor(kGrid, {tr}, kRadius, {fail}, committed).empty());
   // Down from 4 for good: it has stopped there.
   fail.step = 4;
   fail.duration = -1;
+  EXPECT_TRUE(check_floor(kGrid, {tr}, kRadius, {fail}, stop_at_once).empty());
   EXPECT_TRUE(check_floor(kGrid, {tr}, kRadius, {fail}).empty());
 }
 

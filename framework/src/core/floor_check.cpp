@@ -132,7 +132,9 @@ struct FloorChecker::Impl {
     for (const FloorEvent& e : fails) {
       if (e.agent < 0 || std::size_t(e.agent) >= window.size()) continue;
       const Trajectory& tr = window[std::size_t(e.agent)];
-      const double from = double(e.step), until = e.duration < 0 ? kForever : from + e.duration;
+      // It may finish its committed steps: still from `leave_within` on.
+      const double down = double(e.step), until = e.duration < 0 ? kForever : down + e.duration;
+      const double from = std::min(until, down + options.leave_within);
       if (until < t0 || from > t1 || tr.empty()) continue;
       const Vec2 at = tr.at(std::max(from, t0));
       for (const Waypoint& w : tr.waypoints)

@@ -3,7 +3,9 @@
 // (taut/core/floor_event.hpp): after a rectangle closes at step s, until it
 // reopens, no agent's disk overlaps one of its cells, except an agent whose
 // disk overlapped that cell at time s, for at most `leave_within` steps while
-// it gets out; a broken-down agent does not move while it is down. Exact in
+// it gets out; a broken-down agent stops within `leave_within` steps (it may
+// finish the steps it was committed to) and does not move again while it is
+// down. Exact in
 // continuous time, like the validator: a piece's sub-segment against the
 // cell's square, at the agent's radius.
 #include <cstdint>
@@ -25,7 +27,9 @@ struct FloorViolation {
 };
 
 struct FloorCheckOptions {
-  double leave_within = 30.0;  // steps an agent caught in a closing cell has to get out
+  // Steps an agent caught in a closing cell has to get out, and a broken-down
+  // agent to come to a stop.
+  double leave_within = 30.0;
   std::size_t max_violations = 0;  // stop after this many (0: all)
 };
 

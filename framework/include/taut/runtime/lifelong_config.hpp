@@ -39,7 +39,7 @@ namespace taut {
 
 // The bounds of the values that size what a run allocates.
 struct LifelongLimits {
-  static constexpr std::int64_t kMaxWindow = 10000;          // [runner] window, replan_every, stall/escape steps
+  static constexpr std::int64_t kMaxWindow = 10000;          // [runner] window, replan_every, escape_for
   static constexpr std::int64_t kMaxSteps = 100000000;       // [runner] steps, taut run --steps
   static constexpr double kMaxTableCacheMb = 1048576.0;      // [runner] table_cache_mb (1 TB)
   static constexpr double kMaxRate = 10000.0;                // "random": rate, --rate (tasks per step)

@@ -52,7 +52,7 @@ class TAUT_API LorrDelays final : public DelaySource {
   int ticks_per_step_;
 };
 
-// Fixed delays, e.g. from a file (taut/io/delay_file.hpp), by step.
+// Fixed delays, e.g. from a file (read_delay_file in taut/io/floor_events.hpp), by step.
 class TAUT_API ScheduledDelays final : public DelaySource {
  public:
   explicit ScheduledDelays(std::vector<DelayEvent> events);  // any order
