@@ -203,7 +203,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("sweep", o->sweep_file, "sweep TOML file (see configs/bench/); or use --map/--scen/--agents");
   cmd->add_option("--data", o->data,
                   "folder the sweep file's map and scenario paths are relative to (default: the bundled maps/)");
-  cmd->add_option("--map", o->map, "MovingAI .map file");
+  cmd->add_option("--map", o->map, "MovingAI .map or ROS map_server .yaml file");
   cmd->add_option("--scen", o->scens, "MovingAI .scen file(s) for --map")->delimiter(',');
   cmd->add_option("--agents", o->agents, "agent counts, e.g. 10,20,50")->delimiter(',');
   cmd->add_option("--config", o->configs, "pipeline(s): a bundled name (default, raw, ...) or a .toml path")

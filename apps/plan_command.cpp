@@ -131,7 +131,7 @@ int run_plan(const PlanOptions& o) {
 void add_plan_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<PlanOptions>();
   CLI::App* cmd = app.add_subcommand("plan", "Plan one multi-agent query through a pipeline");
-  cmd->add_option("--map", o->map, "MovingAI .map file (unless the pipeline has a graph stage)");
+  cmd->add_option("--map", o->map, "MovingAI .map or ROS map_server .yaml (unless the pipeline has a graph stage)");
   cmd->add_option("--scen", o->scen, "MovingAI .scen file: plan its first --agents entries");
   cmd->add_option("--agents", o->agents, "number of scenario entries to plan");
   cmd->add_option("--random", o->random, "plan N random start/goal pairs instead of a scenario");

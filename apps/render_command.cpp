@@ -72,7 +72,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "render", "Draw a plan: .svg or .png (the whole plan), or .html (a self-contained animated viewer)");
   cmd->add_option("plan", o->sources.plan, "plan file: taut plan JSON, or taut run output (.json or compact .tpc)")->required();
-  cmd->add_option("--map", o->sources.map, "the MovingAI .map the plan is for")->required();
+  cmd->add_option("--map", o->sources.map, "the map the plan is for (MovingAI .map or ROS .yaml)")->required();
   cmd->add_option("--out", o->out, "output file: .svg, .png or .html")->required();
   cmd->add_option("--raw", o->sources.raw,
                   "the raw grid plan to overlay: taut plan --format mapf-vis output, or a plan file");

@@ -154,7 +154,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Serve a lifelong task stream (receding-horizon windows)");
   cmd->add_option("--problem", o->problem, "LoRR problem JSON (map, agents and task files)");
-  cmd->add_option("--map", o->map, "MovingAI .map file (with --agents; tasks from --tasks or the config's [tasks])");
+  cmd->add_option("--map", o->map, "MovingAI .map or ROS .yaml (with --agents; tasks from --tasks or the config's [tasks])");
   cmd->add_option("--agents", o->agents, "number of agents (beyond the agents file: extra starts drawn, seeded)");
   cmd->add_option("--tasks", o->tasks, "\"random\" or a timed task file (see README)");
   cmd->add_option("--steps", o->steps, "steps to run (default: the config's runner.steps)");

@@ -11,6 +11,7 @@
 #include "plugin_path_option.hpp"
 #include "taut/core/status.hpp"
 #include "taut/core/validator.hpp"
+#include "taut/io/map_file.hpp"
 #include "taut/io/movingai.hpp"
 #include "taut/io/plan_file.hpp"
 #include "taut/runtime/pipeline.hpp"
@@ -20,13 +21,17 @@ namespace taut::cli {
 namespace {
 
 struct ValidateOptions {
-  std::string plan, map, config;
+  std::string plan, map, config, unknown = "blocked";
   std::vector<std::string> plugin_paths;
   int show = 10;
 };
 
+UnknownCells unknown_cells(const ValidateOptions& o) {
+  return o.unknown == "free" ? UnknownCells::Free : UnknownCells::Blocked;
+}
+
 Grid load_grid(const ValidateOptions& o) {
-  if (o.config.empty()) return read_movingai_map(o.map);
+  if (o.config.empty()) return read_map(o.map, unknown_cells(o));
   Registry registry;
   add_plugin_paths(registry, o.plugin_paths);
   Pipeline pipeline = Pipeline::from_file(o.config, registry);
@@ -39,7 +44,7 @@ int run_validate(const ValidateOptions& o) {
   if (o.map.empty() && o.config.empty())
     return report_error(static_cast<int>(Code::UsageError),
                         "validate: give --map M.map or --config C.toml (the pipeline's graph stage)");
-  if (is_compact_plan(o.plan)) return validate_compact_command(o.plan, o.map, o.show);
+  if (is_compact_plan(o.plan)) return validate_compact_command(o.plan, o.map, unknown_cells(o), o.show);
   const PlanFile plan = read_plan_file(o.plan);
   const Grid grid = load_grid(o);
   const std::string grid_name = o.map.empty() ? o.config + "'s graph" : o.map;
@@ -87,7 +92,9 @@ void add_validate_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "validate", "Check a plan file: exit 0 iff collision-free in continuous time and inside the map");
   cmd->add_option("plan", o->plan, "plan file (JSON) written by taut plan")->required();
-  cmd->add_option("--map", o->map, "the MovingAI .map the plan is for");
+  cmd->add_option("--map", o->map, "the map the plan is for (MovingAI .map or ROS map_server .yaml)");
+  cmd->add_option("--unknown", o->unknown, "how a ROS map's unknown cells count (default blocked)")
+      ->check(CLI::IsMember({"blocked", "free"}));
   cmd->add_option("--config", o->config,
                   "a pipeline TOML whose graph stage builds the plan's grid (e.g. configs/octomap.toml)");
   add_plugin_path_option(cmd, o->plugin_paths);

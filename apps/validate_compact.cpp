@@ -5,12 +5,14 @@
 #include "commands.hpp"
 #include "taut/io/compact_plan.hpp"
 #include "taut/core/status.hpp"
+#include "taut/io/map_file.hpp"
 #include "taut/io/movingai.hpp"
 
 namespace taut::cli {
 
-int validate_compact_command(const std::string& plan, const std::string& map, int show) {
-  const Grid grid = read_movingai_map(map);
+int validate_compact_command(const std::string& plan, const std::string& map, UnknownCells unknown,
+                             int show) {
+  const Grid grid = read_map(map, unknown);
   const CompactValidation v = validate_compact_plan(grid, plan);
   const std::size_t agents = CompactPlanReader(plan).header().agents.size();
   if (v.ok()) {

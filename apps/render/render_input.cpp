@@ -14,6 +14,7 @@
 #include "taut/core/status.hpp"
 #include "taut/core/validator.hpp"
 #include "taut/io/compact_plan.hpp"
+#include "taut/io/map_file.hpp"
 #include "taut/io/movingai.hpp"
 
 namespace taut::render {
@@ -158,7 +159,7 @@ std::vector<std::vector<Cell>> read_raw(const std::string& path, const RenderInp
 RenderInput load_render_input(const RenderSources& sources) {
   RenderInput in;
   in.plan = read_any_plan(sources.plan);
-  in.grid = read_movingai_map(sources.map);
+  in.grid = read_map(sources.map);
   if (in.plan.width != in.grid.width() || in.plan.height != in.grid.height())
     throw Error(Code::InputError, sources.plan + ": plan is for a " + std::to_string(in.plan.width) + "x" +
                                       std::to_string(in.plan.height) + " map, " + sources.map + " is " +

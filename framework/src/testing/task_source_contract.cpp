@@ -4,6 +4,7 @@
 #include <deque>
 #include <ostream>
 
+#include "taut/io/map_file.hpp"
 #include "taut/io/movingai.hpp"
 #include "taut_testing_util.hpp"
 
@@ -99,7 +100,7 @@ struct Played {
 Played play_fresh(const TaskSourceFactory& make, const TaskSourceSetup& setup, Violations& v) {
   Played p;
   try {
-    p.grid = read_movingai_map(setup.map_path);
+    p.grid = read_map(setup.map_path);
   } catch (const std::exception& e) {
     v.push_back(std::string("the suite cannot read the map it was given: ") + e.what());
     return p;

@@ -9,6 +9,7 @@
 #include <octomap/ColorOcTree.h>
 
 #include "octree_slicer.hpp"
+#include "taut/io/map_file.hpp"
 #include "taut/io/movingai.hpp"
 #include "temp_dir.hpp"
 
@@ -117,6 +118,31 @@ TEST_F(SliceCommand, WritesMapFrameImageAndYaml) {
                             "\"width\": 487", "\"height\": 187", "\"format\": \"taut-world-frame\""})
     EXPECT_NE(json.find(field), std::string::npos) << field << " in\n" << json;
   EXPECT_NE(r.out.find("487 x 187"), std::string::npos) << r.out;
+}
+
+// The F.yaml + F.pgm pair read back (as ROS map_server reads it) is the grid
+// of F.map, with the frame of F.json, for either handling of unknown cells.
+TEST_F(SliceCommand, RosYamlReadsBackAsTheSameGrid) {
+  for (const std::string unknown : {"blocked", "free"}) {
+    TempDir dir;
+    const CliRun r = taut("slice --octomap '" + kGeb079 + "' --z-min 0.1 --z-max 1.8 --unknown " + unknown +
+                          " --out '" + dir.file("g.map") + "'");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const Grid map = read_movingai_map(dir.file("g.map"));
+    const Grid ros = read_map(dir.file("g.yaml"), unknown == "free" ? UnknownCells::Free : UnknownCells::Blocked);
+    ASSERT_EQ(ros.width(), map.width());
+    ASSERT_EQ(ros.height(), map.height());
+    std::size_t unknown_cells = 0;
+    for (int y = 0; y < map.height(); ++y)
+      for (int x = 0; x < map.width(); ++x) {
+        ASSERT_EQ(ros.blocked(x, y), map.blocked(x, y)) << unknown << " " << x << "," << y;
+        unknown_cells += ros.unknown(x, y);
+      }
+    EXPECT_GT(unknown_cells, 0u);
+    EXPECT_DOUBLE_EQ(ros.frame.resolution, 0.08);
+    EXPECT_DOUBLE_EQ(ros.frame.origin_x, -8.0);
+    EXPECT_DOUBLE_EQ(ros.frame.origin_y, -7.52);
+  }
 }
 
 TEST_F(SliceCommand, OptionsReachThePlugin) {

@@ -1,0 +1,223 @@
+// ROS map_server maps: every mode, negate, P5 and P2, maxval other than 255,
+// unknown cells, the world frame, and one-line errors. Images are 5 x 3.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "common/cli_run.hpp"
+#include "common/io_helpers.hpp"
+#include "taut/io/map_file.hpp"
+#include "taut/io/ros_map.hpp"
+#include "taut/runtime/pipeline.hpp"
+
+namespace taut {
+namespace {
+
+using test_support::contains;
+using test_support::TempDir;
+
+// Row 0 (top): 0 (black), 254 (white), 205 (grey), 100, 160; then rows 1, 2.
+const std::vector<int> kPixels = {0, 254, 205, 100, 160,  //
+                                  254, 254, 0, 254, 50,   //
+                                  30, 255, 254, 254, 254};
+
+std::string p5(const std::vector<int>& px, int w, int h, int maxval = 255) {
+  std::string s = "P5\n# written by a test\n" + std::to_string(w) + " " + std::to_string(h) + "\n" +
+                  std::to_string(maxval) + "\n";
+  for (int v : px) {
+    if (maxval > 255) s += static_cast<char>(v >> 8);
+    s += static_cast<char>(v & 255);
+  }
+  return s;
+}
+
+std::string yaml(const std::string& image, const std::string& mode, int negate, const std::string& extra = "") {
+  return "image: " + image + "\n" + (mode.empty() ? "" : "mode: " + mode + "\n") +
+         "resolution: 0.05\norigin: [-1.5, 2.25, 0.0]\nnegate: " + std::to_string(negate) +
+         "\noccupied_thresh: 0.65\nfree_thresh: 0.196  # comment\n" + extra;
+}
+
+// "#" blocked, "." free, "?" unknown (and blocked), "!" unknown and free.
+std::string picture(const Grid& g) {
+  std::string s;
+  for (int y = 0; y < g.height(); ++y) {
+    for (int x = 0; x < g.width(); ++x) s += g.unknown(x, y) ? (g.blocked(x, y) ? '?' : '!') : g.blocked(x, y) ? '#' : '.';
+    s += '\n';
+  }
+  return s;
+}
+
+Grid load(const std::string& mode, int negate, UnknownCells unknown = UnknownCells::Blocked) {
+  TempDir dir("ros_map");
+  dir.write("m.pgm", p5(kPixels, 5, 3));
+  return read_ros_map(dir.write("m.yaml", yaml("m.pgm", mode, negate)), unknown);
+}
+
+TEST(RosMap, TrinaryIsTheDefaultAndClassifiesAsMapServer) {
+  // occ = 1 - v/255: 0 -> 1 (blocked), 254 -> 0.004 (free), 205 -> 0.196 (not below free_thresh: unknown),
+  // 100 -> 0.608 (unknown), 160 -> 0.373 (unknown), 50 -> 0.804 (blocked), 30 -> 0.88 (blocked).
+  EXPECT_EQ(picture(load("", 0)), "#.???\n..#.#\n#....\n");
+  EXPECT_EQ(picture(load("trinary", 0)), "#.???\n..#.#\n#....\n");
+}
+
+TEST(RosMap, NegateSwapsBlackAndWhite) {
+  // occ = v/255: 0 free, 254 and 255 blocked, 205 -> 0.804 blocked, 100 -> 0.392 unknown, 160 -> 0.627
+  // unknown, 50 -> 0.196 (not below: unknown), 30 -> 0.118 free.
+  EXPECT_EQ(picture(load("trinary", 1)), ".##??\n##.#?\n.####\n");
+}
+
+TEST(RosMap, ScaleTreatsValuesBetweenTheThresholdsAsFree) {
+  // Between the thresholds map_server writes 1..99; Nav2's costmap reads those as free.
+  EXPECT_EQ(picture(load("scale", 0)), "#....\n..#.#\n#....\n");
+  EXPECT_EQ(picture(load("scale", 1)), ".##..\n##.#.\n.####\n");
+}
+
+TEST(RosMap, RawReadsPixelsAsPercentages) {
+  // round(shade * 255) = v: 0..99 free, 100 blocked, above 100 unknown; negate plays no part.
+  EXPECT_EQ(picture(load("raw", 1)), picture(load("raw", 0)));
+  EXPECT_EQ(picture(load("raw", 0)), ".??#?\n??.?.\n.????\n");
+}
+
+TEST(RosMap, UnknownFreeKeepsTheCellsMarked) {
+  EXPECT_EQ(picture(load("trinary", 0, UnknownCells::Free)), "#.!!!\n..#.#\n#....\n");
+}
+
+TEST(RosMap, OccupancyThresholdsAreStrict) {
+  RosMapInfo info;
+  info.occupied_thresh = 0.75;
+  info.free_thresh = 0.25;
+  EXPECT_EQ(ros_occupancy(0.25, info), -1);  // occ = 0.75: not above occupied_thresh
+  EXPECT_EQ(ros_occupancy(0.75, info), -1);  // occ = 0.25: not below free_thresh
+  EXPECT_EQ(ros_occupancy(0.0, info), 100);
+  EXPECT_EQ(ros_occupancy(1.0, info), 0);
+  info.mode = RosMapMode::Scale;
+  EXPECT_EQ(ros_occupancy(0.5, info), 50);
+  EXPECT_EQ(ros_occupancy(0.25, info), 100);  // occ 0.75: rint(1.0 * 100)
+  info.mode = RosMapMode::Raw;
+  EXPECT_EQ(ros_occupancy(100.0 / 255, info), 100);
+  EXPECT_EQ(ros_occupancy(101.0 / 255, info), -1);
+}
+
+TEST(RosMap, WorldFrameComesFromOriginAndResolution) {
+  const Grid g = load("trinary", 0);
+  EXPECT_EQ(g.width(), 5);
+  EXPECT_EQ(g.height(), 3);
+  EXPECT_EQ(g.name, "m.yaml");
+  EXPECT_DOUBLE_EQ(g.frame.resolution, 0.05);
+  EXPECT_DOUBLE_EQ(g.frame.origin_x, -1.5);
+  EXPECT_DOUBLE_EQ(g.frame.origin_y, 2.25);
+  EXPECT_DOUBLE_EQ(g.world_x(0), -1.5 + 0.025);  // centre of column 0
+  EXPECT_DOUBLE_EQ(g.world_y(2), 2.25 + 0.025);  // the bottom row touches the origin
+}
+
+TEST(RosMap, AsciiP2WithOtherMaxvalAndSixteenBitP5) {
+  TempDir dir("ros_map");
+  // maxval 15: 0 black, 15 white, 8 -> occ 0.467 unknown.
+  dir.write("a.pgm", "P2\n# comment\n5 3\n15\n0 15 8 15 15\n15 15 0 15 15\n15 15 15 15 0\n");
+  EXPECT_EQ(picture(read_ros_map(dir.write("a.yaml", yaml("a.pgm", "trinary", 0)))), "#.?..\n..#..\n....#\n");
+  std::vector<int> wide(15, 65535);
+  wide[0] = 0, wide[7] = 30000;  // occ 0.542: unknown
+  dir.write("w.pgm", p5(wide, 5, 3, 65535));
+  EXPECT_EQ(picture(read_ros_map(dir.write("w.yaml", yaml("w.pgm", "", 0)))), "#....\n..?..\n.....\n");
+}
+
+TEST(RosMap, ReadMapDispatchesOnTheExtension) {
+  TempDir dir("ros_map");
+  dir.write("m.pgm", p5(kPixels, 5, 3));
+  const std::string y = dir.write("m.yaml", yaml("m.pgm", "trinary", 0));
+  EXPECT_EQ(picture(read_map(y)), picture(read_ros_map(y)));
+  const std::string m = dir.write("m.map", "type octile\nheight 1\nwidth 2\nmap\n.@\n");
+  EXPECT_EQ(picture(read_map(m)), ".#\n");
+}
+
+std::string error_of(const std::string& yaml_text, const std::string& image = "") {
+  TempDir dir("ros_map");
+  if (!image.empty()) dir.write("m.pgm", image);
+  const std::string path = dir.write("m.yaml", yaml_text);
+  try {
+    read_ros_map(path);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Code::InputError);
+    const std::string what = e.what();
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    return what;
+  }
+  ADD_FAILURE() << "no error";
+  return "";
+}
+
+TEST(RosMap, BadInputIsOneLineNamingFileAndLine) {
+  const std::string good = p5(kPixels, 5, 3);
+  EXPECT_PRED2(contains, error_of("image: m.pgm\nresolution: 0.05\n", good), "m.yaml:1: missing key 'origin'");
+  EXPECT_PRED2(contains, error_of(yaml("m.pgm", "fuzzy", 0), good), "m.yaml:2: mode: expected trinary");
+  EXPECT_PRED2(contains, error_of(yaml("m.pgm", "", 2), good), "m.yaml:4: negate: expected 0 or 1");
+  EXPECT_PRED2(contains, error_of("image: m.pgm\nresolution: -1\norigin: [0, 0, 0]\nnegate: 0\n"
+                                "occupied_thresh: 0.65\nfree_thresh: 0.2\n", good),
+                       "m.yaml:2: resolution must be positive");
+  EXPECT_PRED2(contains, error_of("image: m.pgm\nresolution: 1\norigin: [0, 0, 0.5]\nnegate: 0\n"
+                                "occupied_thresh: 0.65\nfree_thresh: 0.2\n", good),
+                       "m.yaml:3: origin: a rotated map");
+  EXPECT_PRED2(contains, error_of("image: m.pgm\nresolution: 1\norigin: [0, 0]\nnegate: 0\n"
+                                "occupied_thresh: 0.65\nfree_thresh: 0.2\n", good),
+                       "m.yaml:3: origin: expected [x, y, yaw], got 2 numbers");
+  EXPECT_PRED2(contains, error_of("image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\n"
+                                "occupied_thresh: 0.2\nfree_thresh: 0.6\n", good),
+                       "m.yaml:6: free_thresh must be below occupied_thresh");
+  EXPECT_PRED2(contains, error_of(yaml("m.png", "", 0)), "m.yaml:1: image 'm.png': png images are not read");
+  EXPECT_PRED2(contains, error_of(yaml("m.pgm", "", 0)), "m.yaml:1: image 'm.pgm': ");
+  EXPECT_PRED2(contains, error_of(yaml("m.pgm", "", 0), "\x89PNG\r\n"), "is a PNG; convert it to PGM");
+  EXPECT_PRED2(contains, error_of(yaml("m.pgm", "", 0), good.substr(0, good.size() - 1)),
+                       "m.pgm:5: the raster is truncated: 5x3 pixels need 15 bytes, the file has 14");
+  EXPECT_PRED2(contains, error_of(yaml("m.pgm", "", 0), "P6\n5 3\n255\n"), "m.pgm:1: not a PGM image");
+  EXPECT_PRED2(contains, error_of(yaml("m.pgm", "", 0), "P2\n2 1\n10\n3 11\n"), "m.pgm:4: pixel 1 must be in [0, 10]");
+  EXPECT_PRED2(contains, error_of(yaml("m.pgm", "", 0), "P2\n2 1\n10\n3"), "m.pgm:4: expected pixel 1, file ends");
+}
+
+// The built-in graph source reads YAML maps; its `unknown` key says how unknown cells plan.
+TEST(RosMap, GraphTableUnknownKey) {
+  TempDir dir("ros_map");
+  dir.write("m.pgm", p5(kPixels, 5, 3));
+  const std::string y = dir.write("m.yaml", yaml("m.pgm", "trinary", 0));
+  auto grid_with = [&](const std::string& unknown_line) {
+    Registry registry;
+    registry.add_search_path(TAUT_PLUGIN_DIR);
+    const std::string toml = "[pipeline]\nstages = [\"graph\", \"generator\"]\n[graph]\ntype = \"movingai\"\n"
+                             "file = \"" + y + "\"\n" + unknown_line + "[generator]\ntype = \"pibt8\"\n";
+    Pipeline p = Pipeline::from_string(toml, "t.toml", registry);
+    return picture(p.build_graph({}, p.deadline()));
+  };
+  EXPECT_EQ(grid_with(""), "#.???\n..#.#\n#....\n");
+  EXPECT_EQ(grid_with("unknown = \"free\"\n"), "#.!!!\n..#.#\n#....\n");
+  try {
+    grid_with("unknown = \"maybe\"\n");
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Code::ConfigError);
+    EXPECT_PRED2(contains, std::string(e.what()), "t.toml:6:1: graph.unknown: must be \"blocked\" or \"free\"");
+  }
+}
+
+// taut plan and taut validate take --map F.yaml; a bad YAML is exit 30 in one line.
+TEST(RosMap, PlanAndValidateReadYamlMaps) {
+  TempDir dir("ros_map");
+  std::vector<int> px(12 * 7, 254);
+  for (int y = 1; y < 6; ++y) px[y * 12 + 5] = 0;  // a wall with gaps at the top and bottom rows
+  dir.write("room.pgm", p5(px, 12, 7));
+  const std::string y = dir.write("room.yaml", yaml("room.pgm", "trinary", 0));
+  const std::string plan = dir.file("plan.json");
+  const auto r = test_support::run_taut("plan --map '" + y + "' --random 4 --seed 3 -q --out '" + plan + "'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_PRED2(contains, test_support::slurp(plan), "\"width\": 12");
+  const auto v = test_support::run_taut("validate '" + plan + "' --map '" + y + "'");
+  EXPECT_EQ(v.code, 0) << v.output;
+  const std::string bad = dir.write("bad.yaml", "image: room.pgm\nmode: fuzzy\n");
+  const auto b = test_support::run_taut("plan --map '" + bad + "' --random 4 -q");
+  EXPECT_EQ(b.code, 30) << b.output;
+  EXPECT_PRED2(contains, b.output, "bad.yaml:2: mode: expected trinary, scale or raw");
+  EXPECT_EQ(std::count(b.output.begin(), b.output.end(), '\n'), 1) << b.output;
+}
+
+}  // namespace
+}  // namespace taut
