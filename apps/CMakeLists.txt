@@ -9,3 +9,4 @@ add_dependencies(taut_cli taut_all_plugins)
 # Configs and maps relative to the binary (no source path compiled in).
 target_compile_definitions(taut_cli PRIVATE TAUT_DATA_RELATIVE_DIR="${TAUT_DATA_RELATIVE_DIR}")
 add_subdirectory(render)
+add_subdirectory(python)

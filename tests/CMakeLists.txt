@@ -53,3 +53,8 @@ endforeach()
 # tests/sdk: the contract suites, the module check and the install.
 add_subdirectory(sdk)
 add_subdirectory(fuzz)
+
+# tests/python: the Python module's pytest suite, when the module is built.
+if(TARGET taut_python)
+  add_subdirectory(python)
+endif()

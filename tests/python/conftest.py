@@ -1,0 +1,44 @@
+"""Shared fixtures: the repository root, the built command line, small maps written per test."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BERLIN = os.path.join(ROOT, "maps", "Berlin_1_256.map")
+BERLIN_SCEN = os.path.join(ROOT, "maps", "Berlin_1_256-random-20.scen")
+
+
+def taut_cli(*args):
+    """Runs the built `taut` and returns the CompletedProcess."""
+    return subprocess.run([os.environ["TAUT_CLI"], *args], capture_output=True, text=True)
+
+
+def write_pgm(path, pixels, maxval=255):
+    """A P5 image of a 2-D array of pixel values (row 0 on top)."""
+    pixels = np.asarray(pixels)
+    h, w = pixels.shape
+    with open(path, "wb") as f:
+        f.write(b"P5\n%d %d\n%d\n" % (w, h, maxval))
+        f.write(pixels.astype(np.uint8).tobytes())
+
+
+def write_ros_map(folder, pixels, mode="trinary", negate=0, origin=(-2.0, 1.5)):
+    write_pgm(os.path.join(folder, "m.pgm"), pixels)
+    path = os.path.join(folder, "m.yaml")
+    with open(path, "w") as f:
+        f.write("image: m.pgm\nmode: %s\nresolution: 0.1\norigin: [%r, %r, 0.0]\nnegate: %d\n"
+                "occupied_thresh: 0.65\nfree_thresh: 0.196\n" % (mode, origin[0], origin[1], negate))
+    return path
+
+
+@pytest.fixture
+def room(tmp_path):
+    """A 9 x 5 MovingAI map with a wall (column 4, rows 0-3): (path, occupied array)."""
+    occ = np.zeros((5, 9), dtype=bool)
+    occ[0:4, 4] = True
+    path = tmp_path / "room.map"
+    path.write_text("type octile\nheight 5\nwidth 9\nmap\n" +
+                    "".join("".join("@" if b else "." for b in row) + "\n" for row in occ))
+    return str(path), occ
