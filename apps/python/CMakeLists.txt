@@ -21,7 +21,7 @@ set(TAUT_PYTHON_BUILD_DIR ${PROJECT_BINARY_DIR}/python/taut)
 
 file(GLOB TAUT_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 pybind11_add_module(taut_python MODULE ${TAUT_PYTHON_SOURCES})
-target_link_libraries(taut_python PRIVATE taut)
+target_link_libraries(taut_python PRIVATE taut taut_render)  # taut_render: the SVG pictures
 target_compile_options(taut_python PRIVATE -Wall -Wextra)
 # libtaut relative to the module, in the build tree and in an install.
 file(RELATIVE_PATH _build_lib ${TAUT_PYTHON_BUILD_DIR} ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})

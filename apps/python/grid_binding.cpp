@@ -7,6 +7,7 @@
 
 #include "bindings.hpp"
 #include "errors.hpp"
+#include "svg.hpp"
 #include "taut/io/map_file.hpp"
 #include "taut/io/movingai.hpp"
 
@@ -85,6 +86,7 @@ void bind_grid(py::module_& m) {
           "(height, width) bool array: cells the map did not know (a ROS map's unknown; read-only)")
       .def_property_readonly("resolution", [](const Grid& g) { return g.frame.resolution; })
       .def_property_readonly("origin", [](const Grid& g) { return py::make_tuple(g.frame.origin_x, g.frame.origin_y); })
+      .def("_repr_svg_", &grid_svg, "the grid as taut render draws it (notebooks show it)")
       .def("__repr__", [](const Grid& g) {
         return "<taut.Grid " + std::to_string(g.width()) + "x" + std::to_string(g.height()) + " '" + g.name + "'>";
       });

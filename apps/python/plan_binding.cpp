@@ -10,6 +10,8 @@
 #include "bindings.hpp"
 #include "errors.hpp"
 #include "interruptible.hpp"
+#include "py_plan.hpp"
+#include "svg.hpp"
 #include "taut/core/any_angle_bound.hpp"
 #include "taut/core/validator.hpp"
 #include "taut/io/plan_file.hpp"
@@ -20,15 +22,6 @@ namespace py = pybind11;
 namespace taut::python {
 
 namespace {
-
-// A plan as the Python side sees it: what the plan file holds, the grid plan
-// (empty for a plan read from a file) and the run's status.
-struct PyPlan {
-  std::shared_ptr<Grid> grid;  // null for a plan read from a file
-  PlanFile file;
-  DiscretePlan raw;
-  Status status;
-};
 
 using IntArray = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
 
@@ -205,6 +198,12 @@ void bind_plan(py::module_& m) {
            "the any-angle lower bound on the sum of lengths (cells)")
       .def("save", [](const PyPlan& p, const std::string& path) { write_plan_file(p.file, path); }, py::arg("path"),
            "writes the taut-plan JSON file taut plan writes")
+      .def("_repr_svg_", [](const PyPlan& p) -> py::object {
+        if (!p.grid) return py::none();  // read from a file: no grid to draw on
+        return py::str(plan_svg(p, *p.grid));
+      }, "the plan as taut render draws it (notebooks show it)")
+      .def("svg", [](const PyPlan& p, const std::shared_ptr<Grid>& grid) { return plan_svg(p, grid_for(p, grid)); },
+           py::arg("grid") = nullptr, "the SVG text of the plan on its grid (or on `grid`)")
       .def("__repr__", [](const PyPlan& p) {
         return "<taut.Plan " + std::to_string(p.file.agents.size()) + " agents, " +
                (p.file.solved ? "solved" : "not solved") + ">";

@@ -11,9 +11,15 @@ import taut
 from conftest import BERLIN, BERLIN_SCEN, ROOT
 
 
+def anytime(seconds):
+    """PiBT-8 improving its plan for `seconds` (a plan that takes that long, whatever the machine)."""
+    return {"pipeline": {"stages": ["generator"], "time_limit": seconds + 600.0},
+            "generator": {"type": "pibt8", "anytime": True, "refine": True, "anytime_seconds": seconds}}
+
+
 def test_a_python_thread_runs_while_taut_plans():
     grid = taut.load_map(BERLIN)
-    starts, goals = taut.load_scenario(BERLIN_SCEN, agents=400)
+    starts, goals = taut.load_scenario(BERLIN_SCEN, agents=100)
     stamps, stop = [], threading.Event()
 
     def tick():
@@ -24,7 +30,7 @@ def test_a_python_thread_runs_while_taut_plans():
     t = threading.Thread(target=tick)
     t.start()
     try:
-        plan = taut.plan(grid, starts, goals, config="default")
+        plan = taut.plan(grid, starts, goals, config=anytime(0.5))
         end = time.monotonic()
     finally:
         stop.set()
@@ -39,19 +45,23 @@ def test_ctrl_c_raises_keyboard_interrupt():
     script = textwrap.dedent("""
         import sys, taut
         grid = taut.load_map(%r)
-        starts, goals = taut.load_scenario(%r, agents=1000)
+        starts, goals = taut.load_scenario(%r, agents=100)
         print("planning", flush=True)
         try:
-            taut.plan(grid, starts, goals, config="default")
+            taut.plan(grid, starts, goals, config=%r)
             print("finished")
         except KeyboardInterrupt:
             print("interrupted")
-        """ % (BERLIN, BERLIN_SCEN))
+        """ % (BERLIN, BERLIN_SCEN, anytime(300.0)))
     p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                          text=True, env=dict(os.environ), cwd=ROOT)
-    assert p.stdout.readline().strip() == "planning"
-    time.sleep(0.5)
-    p.send_signal(signal.SIGINT)
-    out, err = p.communicate(timeout=120)
+    try:
+        assert p.stdout.readline().strip() == "planning"
+        time.sleep(0.5)
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate(timeout=200)  # a guard against a hang, far below the plan's 300 s
+    finally:
+        p.kill()
+        p.wait()
     assert out.strip() == "interrupted", err
     assert p.returncode == 0
