@@ -11,6 +11,7 @@
 #include "errors.hpp"
 #include "interruptible.hpp"
 #include "py_plan.hpp"
+#include "python_resolver.hpp"
 #include "svg.hpp"
 #include "taut/core/any_angle_bound.hpp"
 #include "taut/core/validator.hpp"
@@ -63,7 +64,8 @@ PlanFile to_plan_file(const Grid& grid, const Query& q, const PipelineResult& r)
 // config: a TOML file (is_path) or TOML text named `source`.
 PyPlan plan(std::shared_ptr<Grid> grid, const py::array& starts, const py::array& goals,
             const std::string& config, bool is_path, const std::string& source, std::optional<double> radius,
-            std::optional<double> time_limit, std::uint64_t seed, const std::vector<std::string>& plugin_dirs) {
+            std::optional<double> time_limit, std::uint64_t seed, const std::vector<std::string>& plugin_dirs,
+            const py::object& resolver, const py::object& resolver_params, const std::string& with_resolver) {
   const IntArray s = IntArray::ensure(starts);
   const std::size_t n = s && s.ndim() == 2 ? static_cast<std::size_t>(s.shape(0)) : 0;
   Query q;
@@ -77,6 +79,14 @@ PyPlan plan(std::shared_ptr<Grid> grid, const py::array& starts, const py::array
     for (const std::string& d : plugin_dirs) registry.add_search_path(d);
     Pipeline pipeline = is_path ? Pipeline::from_file(config, registry)
                                 : Pipeline::from_string(config, source, registry);
+    // With a Python resolver: the config as given was checked above (its
+    // errors name its own lines); the pipeline run is the config with the
+    // resolver appended as its last stage.
+    std::optional<PythonResolverScope> scope;
+    if (!resolver.is_none()) {
+      scope.emplace(registry, resolver.ptr(), resolver_params.ptr());
+      pipeline = Pipeline::from_string(with_resolver, source, registry);
+    }
     if (time_limit) pipeline.set_time_limit(*time_limit);
     const double r = radius.value_or(pipeline.settings().radius);
     if (!(r > 0.0 && r < 0.5)) throw Error(Code::UsageError, "plan: radius must be in (0, 0.5)");
@@ -229,7 +239,8 @@ void bind_plan(py::module_& m) {
                std::to_string(v.report.obstacles.size()) + " obstacle hits>";
       });
   m.def("_plan", &plan, py::arg("grid"), py::arg("starts"), py::arg("goals"), py::arg("config"), py::arg("is_path"),
-        py::arg("source"), py::arg("radius"), py::arg("time_limit"), py::arg("seed"), py::arg("plugin_dirs"));
+        py::arg("source"), py::arg("radius"), py::arg("time_limit"), py::arg("seed"), py::arg("plugin_dirs"),
+        py::arg("resolver"), py::arg("resolver_params"), py::arg("with_resolver"));
   m.def("load_plan", [](const std::string& path) {
         PyPlan p;
         p.file = read_plan_file(path);

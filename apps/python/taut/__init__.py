@@ -11,8 +11,10 @@ PluginError, UsageError, TimeLimit, Cancelled, ...) with the same one-line
 message `taut` prints; `.code` is the exit code the command line would give.
 Planning releases the GIL; Ctrl-C during it raises KeyboardInterrupt.
 """
+import copy
 import math
 import os
+import tomllib
 
 from . import _paths
 from ._taut import (Cancelled, ConfigError, Error, Grid, InputError, InternalError, InvalidPlan,
@@ -112,7 +114,29 @@ def _config(config):
     return path, True, path
 
 
-def plan(grid, starts, goals, config="default", radius=None, time_limit=None, seed=0, plugin_path=()):
+def _with_resolver(text, is_path):
+    """The config's TOML with a last stage "python_resolver" ("" if the config does not parse: the
+    C++ side then reports the config's own error)."""
+    try:
+        if is_path:
+            with open(text, "rb") as f:
+                d = tomllib.load(f)
+        else:
+            d = tomllib.loads(text)
+    except (OSError, tomllib.TOMLDecodeError):
+        return ""
+    d = copy.deepcopy(d)
+    pipeline = d.setdefault("pipeline", {})
+    stages = list(pipeline.get("stages", []))
+    if not isinstance(stages, list):
+        return ""
+    pipeline["stages"] = stages + ["python_resolver"]
+    d["python_resolver"] = {"type": "python_resolver"}
+    return _toml(d)
+
+
+def plan(grid, starts, goals, config="default", radius=None, time_limit=None, seed=0, plugin_path=(),
+         resolver=None, resolver_params=None):
     """Plans starts -> goals ((N, 2) arrays of (x, y)) on grid through a pipeline.
 
     config: a bundled config's name ("default", "raw", "exact_smooth", ...), a TOML path, or a dict
@@ -120,13 +144,24 @@ def plan(grid, starts, goals, config="default", radius=None, time_limit=None, se
     --seed. Returns a taut.Plan (solved False when the generator found no solution or the plan
     failed validation); raises taut.Error subclasses for everything else (TimeLimit past the
     deadline). plugin_path: extra plugin folders, searched first (then the bundled folder,
-    then TAUT_PLUGIN_PATH)."""
+    then TAUT_PLUGIN_PATH).
+
+    resolver: a conflict resolver written in Python, run after the config's stages (use
+    config="smooth" for PiBT-8 and string pulling without SIPP): an object with resolve(problem,
+    plan, deadline) and optionally configure(params) (called with resolver_params, default {}).
+    problem has grid, starts, goals and radii; plan has raw ((T+1, N, 2)) and trajectories (list
+    of (k, 3) arrays of t, x, y); deadline is the seconds left. resolve returns the repaired
+    trajectories (a list of (k, 3) arrays) or None to keep them; taut's validator then checks the
+    plan as it checks any stage's, and a Python exception in it is a taut.PluginError."""
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise UsageError("plan: seed must be a non-negative integer")
     if isinstance(plugin_path, (str, os.PathLike)):
         plugin_path = [plugin_path]
     text, is_path, source = _config(config)
     dirs = [os.fspath(p) for p in plugin_path] + [plugin_dir()]
+    with_resolver = "" if resolver is None else _with_resolver(text, is_path)
+    params = {} if resolver_params is None else dict(resolver_params)
     return _taut._plan(grid, starts, goals, text, is_path, source,
                        None if radius is None else float(radius),
-                       None if time_limit is None else float(time_limit), seed, dirs)
+                       None if time_limit is None else float(time_limit), seed, dirs,
+                       resolver, params, with_resolver)
