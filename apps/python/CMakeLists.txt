@@ -2,6 +2,14 @@
 # Python 3 headers are found. The build tree's package is
 # <build>/python/taut (put <build>/python on PYTHONPATH); `cmake --install`
 # puts it in TAUT_PYTHON_INSTALL_DIR/taut.
+# Not in sanitizer builds: an uninstrumented python3 cannot load an
+# instrumented module (and LeakSanitizer would report the interpreter's own
+# allocations).
+if(TAUT_SANITIZE)
+  message(STATUS "taut Python module: not built with TAUT_SANITIZE")
+  return()
+endif()
+
 # Debian's interpreter when there is one: the one python3-numpy and
 # python3-pytest serve (a python3 earlier on PATH may lack them).
 if(EXISTS /usr/bin/python3 AND NOT DEFINED CACHE{Python3_EXECUTABLE})
