@@ -17,6 +17,7 @@
 #include "interrupt.hpp"
 #include "plugin_path_option.hpp"
 #include "taut/io/instance.hpp"
+#include "taut/io/map_file.hpp"
 #include "taut/io/movingai.hpp"
 #include "taut/io/plan_file.hpp"
 #include "taut/runtime/pipeline.hpp"
@@ -28,6 +29,7 @@ namespace {
 struct PlanOptions {
   std::string map, scen, config, out;
   std::string format = "json";
+  std::string unknown;  // a ROS map's unknown cells: "blocked" or "free" ("" = the graph stage's say)
   std::vector<std::string> plugin_paths;
   int agents = 0;
   int random = 0;
@@ -107,7 +109,11 @@ int run_plan(const PlanOptions& o) {
   if (!(radius > 0.0 && radius < 0.5))
     return report_error(static_cast<int>(Code::UsageError), "plan: --radius must be in (0, 0.5)");
   const Deadline deadline = pipeline.deadline(interrupt_flag());
-  const Grid grid = pipeline.build_graph({o.map}, deadline);
+  if (!o.unknown.empty() && pipeline.has_graph_stage())
+    return report_error(static_cast<int>(Code::UsageError),
+                        "plan: --unknown is for --map; the pipeline's graph stage has its own `unknown` key");
+  const Grid grid = o.unknown.empty() ? pipeline.build_graph({o.map}, deadline)
+                                      : read_map(o.map, o.unknown == "free" ? UnknownCells::Free : UnknownCells::Blocked);
   Query q = o.scen.empty() ? random_query(grid, o.random, radius, o.seed)
                            : query_from_scenario(grid, read_scenario(o.scen), o.agents, radius);
   q.seed = o.seed;
@@ -132,6 +138,8 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<PlanOptions>();
   CLI::App* cmd = app.add_subcommand("plan", "Plan one multi-agent query through a pipeline");
   cmd->add_option("--map", o->map, "MovingAI .map or ROS map_server .yaml (unless the pipeline has a graph stage)");
+  cmd->add_option("--unknown", o->unknown, "how a ROS map's unknown cells plan (default blocked)")
+      ->check(CLI::IsMember({"blocked", "free"}));
   cmd->add_option("--scen", o->scen, "MovingAI .scen file: plan its first --agents entries");
   cmd->add_option("--agents", o->agents, "number of scenario entries to plan");
   cmd->add_option("--random", o->random, "plan N random start/goal pairs instead of a scenario");

@@ -212,6 +212,20 @@ TEST(RosMap, PlanAndValidateReadYamlMaps) {
   EXPECT_PRED2(contains, test_support::slurp(plan), "\"width\": 12");
   const auto v = test_support::run_taut("validate '" + plan + "' --map '" + y + "'");
   EXPECT_EQ(v.code, 0) << v.output;
+  // An agent on an unknown (grey) cell: refused unless --unknown free.
+  px[0] = 205;
+  dir.write("room.pgm", p5(px, 12, 7));
+  const std::string scen = dir.write("s.scen", "version 1\n0\troom.yaml\t12\t7\t0\t0\t11\t6\t12\n");
+  const std::string flags = "--map '" + y + "' --scen '" + scen + "' --agents 1 -q --out '" + plan + "'";
+  const auto blocked = test_support::run_taut("plan " + flags);
+  EXPECT_EQ(blocked.code, 30) << blocked.output;
+  EXPECT_PRED2(contains, blocked.output, "is on an obstacle");
+  const auto freed = test_support::run_taut("plan " + flags + " --unknown free");
+  EXPECT_EQ(freed.code, 0) << freed.output;
+  EXPECT_EQ(test_support::run_taut("validate '" + plan + "' --map '" + y + "'").code, 11);
+  EXPECT_EQ(test_support::run_taut("validate '" + plan + "' --map '" + y + "' --unknown free").code, 0);
+  const auto both = test_support::run_taut("plan " + flags + " --unknown free --config configs/octomap.toml");
+  EXPECT_EQ(both.code, 33) << both.output;
   const std::string bad = dir.write("bad.yaml", "image: room.pgm\nmode: fuzzy\n");
   const auto b = test_support::run_taut("plan --map '" + bad + "' --random 4 -q");
   EXPECT_EQ(b.code, 30) << b.output;
