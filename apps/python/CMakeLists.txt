@@ -38,6 +38,13 @@ set_target_properties(taut_python PROPERTIES OUTPUT_NAME _taut LIBRARY_OUTPUT_DI
                                              BUILD_RPATH "\$ORIGIN/${_build_lib}"
                                              INSTALL_RPATH "\$ORIGIN/${_install_lib}")
 add_dependencies(taut_python taut_all_plugins)
+# taut.testing.resolver_contract: the contract suites, when GoogleTest is there.
+if(TARGET taut_testing)
+  target_link_libraries(taut_python PRIVATE taut_testing)
+  target_compile_definitions(taut_python PRIVATE TAUT_PYTHON_CONTRACTS)
+else()
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/contract_binding.cpp PROPERTIES HEADER_FILE_ONLY ON)
+endif()
 
 # The package's Python files, and _paths.py: where bin/ is relative to the
 # package (the plugins and the bundled configs are found from there, as

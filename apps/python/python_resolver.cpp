@@ -7,6 +7,7 @@
 
 #include "taut/plugin/conflict_resolver.hpp"
 #include "taut/plugin/descriptor.hpp"
+#include "taut/plugin/params.hpp"
 
 namespace py = pybind11;
 
@@ -120,5 +121,11 @@ PythonResolverScope::PythonResolverScope(Registry& registry, PyObject* resolver,
 }
 
 PythonResolverScope::~PythonResolverScope() { t_resolver = t_params = nullptr; }
+
+std::shared_ptr<ConflictResolver> make_python_resolver(PyObject* resolver, PyObject* params) {
+  auto r = std::make_shared<PythonResolver>(resolver, params);
+  if (const Status s = r->configure(Params::from_toml("", "resolver_params")); !s.ok()) throw Error(s.code, s.message);
+  return r;
+}
 
 }  // namespace taut::python

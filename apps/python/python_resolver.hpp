@@ -10,6 +10,9 @@
 // exception is a plugin error naming it.
 #include <pybind11/pybind11.h>
 
+#include <memory>
+
+#include "taut/plugin/conflict_resolver.hpp"
 #include "taut/runtime/registry.hpp"
 
 namespace taut::python {
@@ -21,5 +24,8 @@ class PythonResolverScope {
   PythonResolverScope(Registry& registry, PyObject* resolver, PyObject* params);
   ~PythonResolverScope();
 };
+
+// A new, configured instance calling `resolver` (for the contract suite).
+std::shared_ptr<ConflictResolver> make_python_resolver(PyObject* resolver, PyObject* params);
 
 }  // namespace taut::python

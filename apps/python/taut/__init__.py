@@ -21,6 +21,7 @@ from ._taut import (Cancelled, ConfigError, Error, Grid, InputError, InternalErr
                     NoSolution, OutOfMemory, Plan, PluginError, TimeLimit, UsageError, Validation,
                     __version__, load_map, load_plan, load_scenario, validate)
 from . import _taut
+from . import testing
 
 __all__ = ["Error", "InputError", "ConfigError", "PluginError", "UsageError", "TimeLimit", "Cancelled",
            "OutOfMemory", "NoSolution", "InvalidPlan", "InternalError", "Grid", "Plan", "Validation",
