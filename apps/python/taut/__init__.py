@@ -16,6 +16,8 @@ import math
 import os
 import tomllib
 
+import numpy as np
+
 from . import _paths
 from ._taut import (Cancelled, ConfigError, Error, Grid, InputError, InternalError, InvalidPlan,
                     NoSolution, OutOfMemory, Plan, PluginError, TimeLimit, UsageError, Validation,
@@ -138,7 +140,7 @@ def _with_resolver(text, is_path):
 
 def plan(grid, starts, goals, config="default", radius=None, time_limit=None, seed=0, plugin_path=(),
          resolver=None, resolver_params=None):
-    """Plans starts -> goals ((N, 2) arrays of (x, y)) on grid through a pipeline.
+    """Plans starts -> goals ((N, 2) arrays, or lists, of (x, y)) on grid through a pipeline.
 
     config: a bundled config's name ("default", "raw", "exact_smooth", ...), a TOML path, or a dict
     with the TOML's structure. radius and time_limit override the pipeline's; seed is taut plan's
@@ -159,6 +161,7 @@ def plan(grid, starts, goals, config="default", radius=None, time_limit=None, se
     if isinstance(plugin_path, (str, os.PathLike)):
         plugin_path = [plugin_path]
     text, is_path, source = _config(config)
+    starts, goals = np.asarray(starts), np.asarray(goals)
     dirs = [os.fspath(p) for p in plugin_path] + [plugin_dir()]
     with_resolver = "" if resolver is None else _with_resolver(text, is_path)
     params = {} if resolver_params is None else dict(resolver_params)
