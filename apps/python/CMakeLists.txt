@@ -28,7 +28,8 @@ set(TAUT_PYTHON_INSTALL_DIR
 set(TAUT_PYTHON_BUILD_DIR ${PROJECT_BINARY_DIR}/python/taut)
 
 file(GLOB TAUT_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-pybind11_add_module(taut_python MODULE ${TAUT_PYTHON_SOURCES})
+# to_plan_file.cpp: the plan file taut plan writes, for Plan.save.
+pybind11_add_module(taut_python MODULE ${TAUT_PYTHON_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/../to_plan_file.cpp)
 target_link_libraries(taut_python PRIVATE taut taut_render)  # taut_render: the SVG pictures
 target_compile_options(taut_python PRIVATE -Wall -Wextra)
 # libtaut relative to the module, in the build tree and in an install.

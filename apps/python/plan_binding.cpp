@@ -17,6 +17,7 @@
 #include "taut/core/validator.hpp"
 #include "taut/io/plan_file.hpp"
 #include "taut/runtime/pipeline.hpp"
+#include "to_plan_file.hpp"
 
 namespace py = pybind11;
 
@@ -41,24 +42,6 @@ std::vector<CellId> cells_of(const Grid& grid, const py::array& a, const char* w
                         : kNoCell);
   }
   return cells;
-}
-
-PlanFile to_plan_file(const Grid& grid, const Query& q, const PipelineResult& r) {
-  PlanFile f;
-  f.map = grid.name;
-  f.width = grid.width();
-  f.height = grid.height();
-  f.agents = q.agents;
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    f.starts.push_back(grid.cell(q.starts[i]));
-    f.goals.push_back(grid.cell(q.goals[i]));
-  }
-  f.trajectories = r.trajectories;
-  f.solved = r.solved;
-  f.stats = r.stats;
-  for (const StageTiming& t : r.timings) f.timings_ms[t.stage] += t.ms;
-  f.timings_ms["total"] = r.total_ms;
-  return f;
 }
 
 // config: a TOML file (is_path) or TOML text named `source`.
@@ -96,7 +79,7 @@ PyPlan plan(std::shared_ptr<Grid> grid, const py::array& starts, const py::array
     const PipelineResult res = pipeline.run(*grid, q, deadline);
     out.status = res.status;
     out.raw = res.raw;
-    out.file = to_plan_file(*grid, q, res);
+    out.file = cli::to_plan_file(*grid, "", q, res);  // the map as loaded: grid->name
   });
   // No solution and an invalid plan are answers (Plan.solved is False);
   // everything else is an error.

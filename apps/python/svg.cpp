@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "render/picture_layout.hpp"
 #include "render/plan_drawing.hpp"
 #include "render/svg_canvas.hpp"
 
@@ -9,10 +10,12 @@ namespace taut::python {
 
 namespace {
 
+// The picture taut render draws (title, map, legend), about 640 pixels across.
 std::string draw(const render::RenderInput& in) {
-  const double scale = std::clamp(640.0 / std::max(in.grid.width(), in.grid.height()), 1.0, 32.0);
-  render::SvgCanvas canvas(scale);
-  render::draw_plan(in, canvas, 5.0 / scale);  // markers at least 5 px across
+  const int scale = std::clamp(640 / std::max(in.grid.width(), in.grid.height()), 1, 32);
+  const render::PictureLayout layout = render::lay_out(in, scale);
+  render::SvgCanvas canvas(layout);
+  render::draw_picture(in, layout, canvas);
   return canvas.str();
 }
 

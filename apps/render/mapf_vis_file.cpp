@@ -1,8 +1,10 @@
 // The mapf-visualizer plan text (see mapf_vis_file.hpp).
 #include "render/mapf_vis_file.hpp"
+#include "taut/io/input_file.hpp"
 
 #include <charconv>
 #include <fstream>
+#include <iostream>
 
 #include "taut/core/status.hpp"
 #include "taut/io/plan_file.hpp"
@@ -28,7 +30,11 @@ std::string mapf_vis_text(const Grid& grid, const DiscretePlan& plan) {
 }
 
 void write_mapf_vis_file(const Grid& grid, const DiscretePlan& plan, const std::string& path) {
-  write_file_atomically(path, mapf_vis_text(grid, plan));
+  if (path != "-") return write_file_atomically(path, mapf_vis_text(grid, plan));
+  const std::string text = mapf_vis_text(grid, plan);
+  std::cout.write(text.data(), static_cast<std::streamsize>(text.size()));
+  std::cout.flush();
+  if (!std::cout) throw Error(Code::InputError, "--out -: cannot write the plan to standard output");
 }
 
 namespace {
@@ -51,6 +57,7 @@ bool parse_cell(const std::string& line, std::size_t& at, Cell& c) {
 }  // namespace
 
 std::vector<std::vector<Cell>> read_mapf_vis_file(const std::string& path) {
+  check_input_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(Code::InputError, path + ": cannot open");
   std::vector<std::vector<Cell>> paths;

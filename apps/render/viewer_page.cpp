@@ -104,11 +104,8 @@ void replace_once(std::string& text, const std::string& placeholder, const std::
 std::string viewer_html(const RenderInput& in, const ViewerOptions& options) {
   const PlanFile& plan = in.plan;
   const std::size_t n = plan.agents.size();
-  double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
-  for (const Trajectory& tr : plan.trajectories)
-    if (!tr.empty()) t_min = std::min(t_min, tr.start_time()), t_max = std::max(t_max, tr.end_time());
-  if (!std::isfinite(t_min)) t_min = t_max = 0.0;
-  const double from = options.from.value_or(t_min), to = options.to.value_or(t_max);
+  const TimeSpan span = time_span(plan);
+  const double from = options.from.value_or(span.start), to = options.to.value_or(span.end);
   if (!(from <= to)) throw Error(Code::UsageError, "render: --from must not be after --to");
 
   std::vector<std::vector<Waypoint>> kept(n);
@@ -129,10 +126,12 @@ std::string viewer_html(const RenderInput& in, const ViewerOptions& options) {
   }
 
   std::string raw;
-  raw.reserve(12 * n + in.grid.size() + 5 * total);
+  raw.reserve(20 * n + in.grid.size() + 5 * total);
   for (std::size_t i = 0; i < n; ++i) put(raw, static_cast<std::int32_t>(kept[i].size()));
   for (std::size_t i = 0; i < n; ++i) put(raw, plan.agents[i].id);
   for (std::size_t i = 0; i < n; ++i) put(raw, quantise(plan.agents[i].radius, kPositionQuantum));
+  for (std::size_t i = 0; i < n; ++i) put(raw, plan.goals[i].x);
+  for (std::size_t i = 0; i < n; ++i) put(raw, plan.goals[i].y);
   for (int y = 0; y < in.grid.height(); ++y)
     for (int x = 0; x < in.grid.width(); ++x) raw += static_cast<char>(in.grid.blocked(x, y) ? 1 : 0);
   for (int field = 0; field < 3; ++field)
@@ -149,7 +148,7 @@ std::string viewer_html(const RenderInput& in, const ViewerOptions& options) {
 
   nlohmann::json meta;
   meta["format"] = "taut-viewer";
-  meta["version"] = 1;
+  meta["version"] = 2;
   meta["map"] = plan.map;
   meta["width"] = in.grid.width();
   meta["height"] = in.grid.height();

@@ -21,6 +21,10 @@ endif()
 taut_add_test(integration_cli_limits_test SOURCES cli_limits_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
 add_dependencies(integration_cli_limits_test taut_cli)
 
+# Devices and FIFOs as inputs: refused at once (timeout and memory cap in the test).
+taut_add_test(integration_input_file_cli_test SOURCES input_file_cli_test.cpp)
+add_dependencies(integration_input_file_cli_test taut_cli)
+
 # Memory limits of the map and OctoMap readers, in process and through the CLI.
 if(TARGET taut_octomap_slice_core)
   taut_add_test(integration_resource_limits_test SOURCES resource_limits_test.cpp
@@ -72,3 +76,12 @@ add_dependencies(integration_bench_test taut_cli)
 add_test(NAME Docs.NoPathOutsideTheRepository
          COMMAND sh -c "! grep -rnE '[.][.]/shared|/work/' README.md docs configs plugins maps examples --include=*.md --include=*.toml"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# taut run's report (apps/run_report.cpp) on its own: totals and summary lines.
+taut_add_test(integration_run_report_test SOURCES run_report_test.cpp ${PROJECT_SOURCE_DIR}/apps/run_report.cpp
+              ${PROJECT_SOURCE_DIR}/apps/progress.cpp LIBRARIES nlohmann_json::nlohmann_json)
+target_include_directories(integration_run_report_test PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+# What the commands write: through links, into FIFOs, never over their inputs.
+taut_add_test(integration_outputs_cli_test SOURCES outputs_cli_test.cpp LIBRARIES taut_test_support)
+add_dependencies(integration_outputs_cli_test taut_cli)
+taut_add_test(integration_bench_report_errors_test SOURCES bench_report_errors_test.cpp LIBRARIES taut_test_support)
+add_dependencies(integration_bench_report_errors_test taut_cli)

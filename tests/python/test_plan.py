@@ -54,6 +54,10 @@ def test_plan_equals_the_cli_for_the_same_seed(tmp_path, berlin, berlin_plan):
     assert a["agents"] == b["agents"]
     for k in ("makespan", "sum_of_costs", "length", "solved"):
         assert a["stats"][k] == b["stats"][k]
+    # the same map record: size and the grid's hash
+    assert a["map_hash"].startswith("fnv1a64:")
+    for k in ("width", "height", "map_hash"):
+        assert a[k] == b[k]
 
 
 def test_save_load_validate(tmp_path, berlin, berlin_plan):

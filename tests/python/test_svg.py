@@ -12,7 +12,9 @@ def test_grid_svg_draws_the_blocked_cells():
     occ[1, 2:5] = True
     svg = taut.Grid(occ)._repr_svg_()
     assert svg.startswith("<?xml") and "<svg" in svg and 'class="blocked"' in svg
-    assert 'viewBox="-0.5 -0.5 8 3"' in svg
+    # taut render's picture: the 8 x 3 map in plan coordinates, row 1's cells 2 to 4 blocked
+    assert '<rect class="free" x="-0.5" y="-0.5" width="8" height="3"' in svg
+    assert 'd="M1.5 0.5h3v1h-3z"' in svg
 
 
 def test_plan_svg_draws_raw_paths_trajectories_and_conflicts(tmp_path):

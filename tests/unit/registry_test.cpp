@@ -1,16 +1,38 @@
 // The plugin registry against real shared objects: good, wrong ABI, wrong
-// build, no descriptor, missing symbol, throwing constructor.
+// build, no descriptor, missing symbol, throwing constructor, a module whose
+// initialiser exits (never opened by a scan), an outside module taking a
+// bundled type. Broken files: module_file_test.cpp.
 #include "taut/runtime/registry.hpp"
 
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+
+#include <sstream>
 
 #include "common/io_helpers.hpp"
 #include "taut/plugin/configuration_generator.hpp"
+#include "taut/plugin/descriptor.hpp"
 
 namespace {
 
 std::string mock(const std::string& name) {
   return std::string(TAUT_MOCK_PLUGIN_DIR) + "/taut_" + name + ".so";
+}
+
+std::string hostile(const std::string& name) {
+  return std::string(TAUT_MOCK_PLUGIN_DIR) + "/hostile/taut_hostile_" + name + ".so";
+}
+
+// A copy of `from` in `dir`, named `name`.
+std::string copy_into(const taut::test_support::TempDir& dir, const std::string& from, const std::string& name) {
+  std::filesystem::copy_file(from, dir.file(name), std::filesystem::copy_options::overwrite_existing);
+  return dir.file(name);
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
 }
 
 std::string reason_for(const taut::Registry& r, const std::string& file_part) {
@@ -56,7 +78,7 @@ TEST(Registry, RefusesAWrongAbiVersion) {
   taut::Registry r;
   EXPECT_FALSE(r.load(mock("mock_bad_abi")));
   EXPECT_FALSE(r.has("mock_bad_abi"));
-  EXPECT_NE(reason_for(r, "mock_bad_abi").find("ABI 101"), std::string::npos) << reason_for(r, "bad_abi");
+  EXPECT_NE(reason_for(r, "mock_bad_abi").find("ABI " + std::to_string(taut::kPluginAbiVersion + 100)), std::string::npos) << reason_for(r, "bad_abi");
 }
 
 TEST(Registry, RefusesAForeignBuildFingerprint) {
@@ -121,7 +143,7 @@ TEST(Registry, ScanFindsModulesOnTheSearchPathAndBuiltIns) {
   EXPECT_TRUE(r.has("mock_line"));
   EXPECT_TRUE(r.has("mock_throwing"));
   EXPECT_FALSE(r.has("mock_bad_abi"));
-  EXPECT_GE(r.broken().size(), 4u);
+  EXPECT_GE(r.broken().size(), 3u);  // ABI, fingerprint, no descriptor: seen in the files
   // Scanning again loads nothing twice.
   const auto broken = r.broken().size();
   r.scan();
@@ -155,4 +177,66 @@ TEST(Registry, ADuplicatePluginTypeIsRefusedAndTheFirstKept) {
   EXPECT_NE(r.create<taut::ConfigurationGenerator>("mock_line"), nullptr);
 }
 
+// scan() runs no module code: the module whose initialiser calls _exit(3)
+// would end this test program if it were opened.
+TEST(Registry, ScanIndexesWithoutRunningModuleCode) {
+  const taut::test_support::TempDir dir("taut_registry");
+  copy_into(dir, hostile("exit_on_load"), "taut_hostile_exit_on_load.so");
+  copy_into(dir, mock("mock_good"), "taut_mock_good.so");
+  copy_into(dir, mock("mock_missing_symbol"), "taut_mock_missing_symbol.so");
+  taut::Registry r;
+  r.add_search_path(dir.path());
+  r.scan();
+  const taut::PluginInfo* exits = r.find("hostile_exit");
+  ASSERT_NE(exits, nullptr);
+  EXPECT_EQ(exits->kind, taut::PluginKind::Generator);
+  EXPECT_EQ(exits->summary, "ends the process when loaded");
+  EXPECT_NE(r.create<taut::ConfigurationGenerator>("mock_line"), nullptr);
+  // A missing symbol shows when the module is opened, as a plugin error.
+  ASSERT_TRUE(r.has("mock_missing_symbol"));
+  try {
+    r.create("mock_missing_symbol", taut::PluginKind::Generator);
+    FAIL() << "expected a plugin error";
+  } catch (const taut::Error& e) {
+    EXPECT_EQ(e.code(), taut::Code::PluginError);
+    EXPECT_NE(std::string(e.what()).find("was refused: cannot be loaded"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("function_defined_nowhere"), std::string::npos) << e.what();
+  }
+  EXPECT_NE(reason_for(r, "taut_mock_missing_symbol.so").find("function_defined_nowhere"), std::string::npos);
+}
+
+// An outside module opened is logged at info; one that takes a bundled type,
+// once at warn however many instances are made.
+TEST(Registry, OutsideModulesAreLoggedAndABundledTypeTakenIsWarnedOnce) {
+  const taut::test_support::TempDir dir("taut_registry");
+  const std::string outside = copy_into(dir, hostile("sipp"), "taut_my_sipp.so");
+  std::ostringstream log;
+  auto logger = std::make_shared<spdlog::logger>("plugins", std::make_shared<spdlog::sinks::ostream_sink_st>(log));
+  logger->set_pattern("%l: %v");
+  logger->set_level(spdlog::level::info);
+  taut::Registry r;
+  r.set_logger(logger);
+  r.add_search_path(dir.path());
+  r.scan();
+  ASSERT_NE(r.find("sipp"), nullptr);
+  EXPECT_EQ(r.find("sipp")->file, std::filesystem::weakly_canonical(outside).string());
+  EXPECT_EQ(log.str(), "");  // indexing opens nothing
+  for (int i = 0; i < 3; ++i) EXPECT_NE(r.create("sipp", taut::PluginKind::Resolver), nullptr);
+  EXPECT_EQ(count(log.str(), "info: loaded plugin module " + r.find("sipp")->file), 1u) << log.str();
+  EXPECT_EQ(count(log.str(), "warning: plugin module " + r.find("sipp")->file + " overrides the bundled type 'sipp' of " +
+                                 std::string(TAUT_PLUGIN_DIR) + "/taut_sipp.so"),
+            1u)
+      << log.str();
+  // A bundled module opened says nothing.
+  std::ostringstream quiet;
+  logger = std::make_shared<spdlog::logger>("plugins", std::make_shared<spdlog::sinks::ostream_sink_st>(quiet));
+  logger->set_level(spdlog::level::info);
+  taut::Registry bundled;
+  bundled.set_logger(logger);
+  bundled.scan();
+  EXPECT_NE(bundled.create("sipp", taut::PluginKind::Resolver), nullptr);
+  EXPECT_EQ(quiet.str(), "");
+}
+
 }  // namespace
+

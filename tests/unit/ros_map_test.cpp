@@ -1,6 +1,7 @@
 // ROS map_server maps: every mode, negate, P5 and P2, maxval other than 255,
 // unknown cells, the world frame, and one-line errors. Images are 5 x 3.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <string>
@@ -175,6 +176,19 @@ TEST(RosMap, BadInputIsOneLineNamingFileAndLine) {
   EXPECT_PRED2(contains, error_of(yaml("m.pgm", "", 0), "P2\n2 1\n10\n3"), "m.pgm:4: expected pixel 1, file ends");
 }
 
+// The image is read as every input is: a device or a FIFO is refused, naming
+// the YAML line and the image, without waiting for a writer.
+TEST(RosMap, ImageThatIsNotARegularFileIsRefused) {
+  TempDir dir("ros_map_fifo");  // not error_of's folder, which it empties
+  const std::string fifo = dir.file("m.pgm");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& image : {std::string("/dev/zero"), fifo}) {
+    const std::string what = error_of(yaml(image, "", 0));
+    EXPECT_PRED2(contains, what, "m.yaml:1: image '" + image + "': ");
+    EXPECT_PRED2(contains, what, "not a regular file");
+  }
+}
+
 // The built-in graph source reads YAML maps; its `unknown` key says how unknown cells plan.
 TEST(RosMap, GraphTableUnknownKey) {
   TempDir dir("ros_map");
@@ -222,8 +236,19 @@ TEST(RosMap, PlanAndValidateReadYamlMaps) {
   EXPECT_PRED2(contains, blocked.output, "is on an obstacle");
   const auto freed = test_support::run_taut("plan " + flags + " --unknown free");
   EXPECT_EQ(freed.code, 0) << freed.output;
-  EXPECT_EQ(test_support::run_taut("validate '" + plan + "' --map '" + y + "'").code, 11);
+  // The plan records the grid's hash: with the unknown cells blocked, the map is not the plan's.
+  const auto other = test_support::run_taut("validate '" + plan + "' --map '" + y + "'");
+  EXPECT_EQ(other.code, 30) << other.output;
+  EXPECT_PRED2(contains, other.output, "differs from the one the plan was made on");
   EXPECT_EQ(test_support::run_taut("validate '" + plan + "' --map '" + y + "' --unknown free").code, 0);
+  // The map the plan records (the .yaml) is read the same way, and render takes --unknown too.
+  EXPECT_EQ(test_support::run_taut("validate '" + plan + "' --unknown free").code, 0);
+  const std::string svg = dir.file("plan.svg");
+  const auto drawn = test_support::run_taut("render '" + plan + "' --unknown free -q --out '" + svg + "'");
+  EXPECT_EQ(drawn.code, 0) << drawn.output;
+  EXPECT_PRED2(contains, test_support::slurp(svg), "<svg");
+  const auto with_config = test_support::run_taut("validate '" + plan + "' --unknown free --config configs/octomap.toml");
+  EXPECT_EQ(with_config.code, 33) << with_config.output;
   const auto both = test_support::run_taut("plan " + flags + " --unknown free --config configs/octomap.toml");
   EXPECT_EQ(both.code, 33) << both.output;
   const std::string bad = dir.write("bad.yaml", "image: room.pgm\nmode: fuzzy\n");

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "../common/io_helpers.hpp"
+#include "../common/run_helpers.hpp"
 #include "taut/core/moves.hpp"
 #include "taut/core/validator.hpp"
 #include "taut/io/movingai.hpp"
@@ -19,64 +20,16 @@
 namespace taut {
 namespace {
 
-std::string pipeline_toml(int connectivity, bool smooth) {
-  std::string t = std::string("[pipeline]\nplugin_path = [\"") + TAUT_PLUGIN_DIR + "\"]\n" +
-                  (smooth ? "stages = [\"generator\", \"smoother\", \"resolver\"]\n" : "stages = [\"generator\"]\n") +
-                  "[generator]\ntype = \"pibt8\"\nsearch = \"none\"\nconnectivity = " + std::to_string(connectivity) +
-                  "\n";
-  if (smooth)
-    t += "[smoother]\ntype = \"string_pull\"\n[resolver]\ntype = \"sipp\"\nconnectivity = " +
-         std::to_string(connectivity) + "\n";
-  return t;
-}
-
-Registry& registry() {
-  static Registry r;
-  return r;
-}
-
-// A task source a user could write: fixed tasks at fixed steps.
-class ScriptedSource : public TaskSource {
- public:
-  explicit ScriptedSource(std::vector<Task> tasks) : tasks_(std::move(tasks)) {}
-  Status start(const TaskSourceContext&) override { return Status::success(); }
-  Status release(std::int64_t step, std::size_t, std::size_t, std::vector<Task>& out) override {
-    for (const Task& t : tasks_)
-      if (t.release_step == step) out.push_back(t);
-    return Status::success();
-  }
-
- private:
-  std::vector<Task> tasks_;
-};
+using test_support::pipeline_toml;
+using test_support::Recorder;
+using test_support::registry;
+using test_support::ScriptedSource;
 
 std::shared_ptr<TaskAssigner> greedy() {
   auto a = registry().create<TaskAssigner>("greedy");
   a->configure(Params());
   return a;
 }
-
-struct Recorder : RunObserver {
-  std::vector<DiscretePlan> raws;
-  std::vector<std::vector<Trajectory>> windows;
-  std::vector<std::int64_t> first_steps;
-  std::vector<StepRecord> steps;
-  std::vector<std::vector<CellId>> positions;  // after each step
-  void on_window(const ExecutedWindow& w) override {
-    raws.push_back(*w.raw);
-    windows.push_back(*w.trajectories);
-    first_steps.push_back(w.first_step);
-  }
-  void on_step(const StepRecord& r) override {
-    steps.push_back(r);
-    positions.push_back(*r.positions);
-  }
-  int finished() const {
-    int n = 0;
-    for (const auto& s : steps) n += s.tasks_finished;
-    return n;
-  }
-};
 
 struct Fleet {
   Grid grid;
@@ -123,6 +76,44 @@ Task task(const Grid& g, std::int64_t step, std::vector<Cell> errands) {
   return t;
 }
 
+// The runner's own checks, before anything is written: sizes, cells on the
+// map and free, distinct starts. A wrong input is an InputError and the
+// observer sees nothing.
+TEST(Runner, RefusesStartsThatDoNotFit) {
+  Fleet base = rooms({{0, 0}, {13, 4}});
+  ScriptedSource source({});
+  const CellId wall = [&] {
+    for (CellId c = 0; c < CellId(base.grid.size()); ++c)
+      if (!base.grid.free(c)) return c;
+    return kNoCell;
+  }();
+  ASSERT_NE(wall, kNoCell);
+  struct Case {
+    const char* what;
+    std::vector<CellId> starts;
+    const char* says;
+  };
+  const CellId size = CellId(base.grid.size());
+  const std::vector<Case> cases = {
+      {"one start for two agents", {base.starts[0]}, "2 agents but 1 starts"},
+      {"three starts for two agents", {base.starts[0], base.starts[1], 5}, "2 agents but 3 starts"},
+      {"a cell past the map", {base.starts[0], size}, "off the map"},
+      {"a negative cell", {-3, base.starts[1]}, "off the map"},
+      {"a far cell", {base.starts[0], 1 << 30}, "off the map"},
+      {"a blocked cell", {base.starts[0], wall}, "blocked"},
+      {"the same cell twice", {base.starts[1], base.starts[1]}, "two agents start on"},
+  };
+  for (const Case& c : cases) {
+    Fleet r = rooms({{0, 0}, {13, 4}});
+    r.starts = c.starts;
+    run(r, source, RunnerOptions{}, 10);
+    EXPECT_EQ(r.status.code, Code::InputError) << c.what;
+    EXPECT_NE(r.status.message.find(c.says), std::string::npos) << c.what << ": " << r.status.message;
+    EXPECT_TRUE(r.rec.raws.empty() && r.rec.steps.empty()) << c.what;
+    EXPECT_EQ(r.stats.replans, 0) << c.what;
+  }
+}
+
 TEST(Runner, TasksArrivingAtSteps0_7_13AreAllServed) {
   Fleet r = rooms({{0, 0}, {13, 4}, {6, 2}});
   ScriptedSource source({task(r.grid, 0, {{13, 0}}), task(r.grid, 7, {{0, 4}, {7, 0}}),
@@ -142,6 +133,21 @@ TEST(Runner, TasksArrivingAtSteps0_7_13AreAllServed) {
     if (s.step < 13) EXPECT_LE(seen + s.tasks_finished, 2);
     seen += s.tasks_finished;
   }
+}
+
+TEST(Runner, AnErrandUnderTheAgentWhenAssignedCounts) {
+  // The agent stands on its task's first errand when it gets the task; a
+  // task of one such errand is finished at once. Both count, at step 0.
+  Fleet r = rooms({{0, 0}, {13, 4}});
+  ScriptedSource source({task(r.grid, 0, {{0, 0}, {4, 0}}), task(r.grid, 0, {{13, 4}})});
+  run(r, source, RunnerOptions{}, 20);
+  ASSERT_TRUE(r.status.ok()) << r.status.describe();
+  EXPECT_EQ(r.stats.errands_finished, 3);
+  EXPECT_EQ(r.stats.tasks_finished, 2);
+  ASSERT_FALSE(r.rec.steps.empty());
+  EXPECT_EQ(r.rec.steps[0].tasks_finished, 1);
+  EXPECT_EQ(r.rec.steps[0].errands_finished, 2);
+  EXPECT_EQ(r.rec.steps[0].idle, 1) << "agent 1 finished its task; agent 0 is on its way";
 }
 
 TEST(Runner, ErrandsAreVisitedInOrder) {

@@ -1,5 +1,6 @@
 // The compact plan file: writer and reader (see compact_plan.hpp).
 #include "taut/io/compact_plan.hpp"
+#include "taut/io/input_file.hpp"
 
 #include <unistd.h>
 
@@ -8,8 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include <nlohmann/json.hpp>
-
+#include "compact_plan_header.hpp"
 #include "taut/core/status.hpp"
 
 namespace taut {
@@ -25,38 +25,18 @@ std::int64_t unzigzag(std::uint64_t v) { return std::int64_t(v >> 1) ^ -std::int
 }  // namespace
 
 CompactPlanWriter::CompactPlanWriter(const std::string& path, const CompactPlanHeader& header)
-    : path_(path) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
-  temp_ = (folder / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()))).string();
-  file_ = std::fopen(temp_.c_str(), "wb");
-  if (!file_) throw Error(Code::InputError, path + ": cannot write: " + std::strerror(errno));
-  nlohmann::ordered_json j;
-  j["map"] = header.map;
-  j["width"] = header.width;
-  j["height"] = header.height;
-  j["agents"] = nlohmann::ordered_json::array();
-  for (std::size_t i = 0; i < header.agents.size(); ++i)
-    j["agents"].push_back({{"id", header.agents[i].id},
-                           {"radius", header.agents[i].radius},
-                           {"start", {header.starts[i].x, header.starts[i].y}}});
-  const std::string head = std::string(kMagic) + j.dump() + "\n";
+    : out_(std::make_unique<AtomicWrite>(path)) {
+  const std::string head = std::string(kMagic) + io_detail::compact_header_json(header) + "\n";
   put(head.data(), head.size());
   last_.resize(header.agents.size());
   for (std::size_t i = 0; i < header.agents.size(); ++i)
     last_[i] = {-1.0, double(header.starts[i].x), double(header.starts[i].y)};
 }
 
-CompactPlanWriter::~CompactPlanWriter() {
-  if (file_) {
-    std::fclose(file_);
-    std::remove(temp_.c_str());
-  }
-}
+CompactPlanWriter::~CompactPlanWriter() = default;
 
 void CompactPlanWriter::put(const void* data, std::size_t n) {
-  if (std::fwrite(data, 1, n, file_) != n)
-    throw Error(Code::InputError, path_ + ": cannot write: " + std::strerror(errno));
+  out_->write(data, n);
   bytes_ += n;
 }
 
@@ -106,18 +86,13 @@ void CompactPlanWriter::finish(const std::string& stats_json) {
   put("S", 1);
   put(stats_json.data(), stats_json.size());
   put("\n", 1);
-  const bool ok = std::fflush(file_) == 0 && ::fsync(fileno(file_)) == 0;
-  const bool closed = std::fclose(file_) == 0;
-  file_ = nullptr;
-  if (!ok || !closed || std::rename(temp_.c_str(), path_.c_str()) != 0) {
-    std::remove(temp_.c_str());
-    throw Error(Code::InputError, path_ + ": cannot write: " + std::strerror(errno));
-  }
+  out_->commit();
 }
 
 // ---- reading ------------------------------------------------------------------
 
 bool is_compact_plan(const std::string& path) {
+  check_input_file(path);  // never open a FIFO or a device
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) return false;
   char buf[20] = {};
@@ -127,6 +102,7 @@ bool is_compact_plan(const std::string& path) {
 }
 
 CompactPlanReader::CompactPlanReader(const std::string& path) : path_(path) {
+  check_input_file(path);
   file_ = std::fopen(path.c_str(), "rb");
   if (!file_) throw Error(Code::InputError, path + ": cannot open: " + std::strerror(errno));
   std::string line;
@@ -137,18 +113,7 @@ CompactPlanReader::CompactPlanReader(const std::string& path) : path_(path) {
   read_line();
   if (line + "\n" != kMagic) throw Error(Code::InputError, path + ":1: not a compact plan file");
   read_line();
-  try {
-    const nlohmann::json j = nlohmann::json::parse(line);
-    header_.map = j.at("map").get<std::string>();
-    header_.width = j.at("width").get<int>();
-    header_.height = j.at("height").get<int>();
-    for (const auto& a : j.at("agents")) {
-      header_.agents.push_back({a.at("id").get<int>(), a.at("radius").get<double>()});
-      header_.starts.push_back({a.at("start").at(0).get<int>(), a.at("start").at(1).get<int>()});
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(Code::InputError, path + ":2: bad header: " + e.what());
-  }
+  header_ = io_detail::parse_compact_header(line, path);
   for (const Cell& c : header_.starts) last_.push_back({-1.0, double(c.x), double(c.y)});
 }
 
@@ -185,8 +150,13 @@ double CompactPlanReader::get_double() {
 bool CompactPlanReader::next_window(double& t0, std::vector<Trajectory>& window) {
   const int tag = std::fgetc(file_);
   if (tag == 'S') {
+    const long offset = std::ftell(file_);
     stats_.clear();
-    for (int c; (c = std::fgetc(file_)) != EOF && c != '\n';) stats_ += char(c);
+    int c;
+    while ((c = std::fgetc(file_)) != EOF && c != '\n') stats_ += char(c);
+    if (c == EOF)
+      throw Error(Code::InputError, path_ + ": the file ends inside its statistics line (cut short?)");
+    io_detail::check_compact_stats(stats_, path_, offset);
     return false;
   }
   if (tag != 'W') corrupt(tag == EOF ? "file ends without its statistics (cut short?)" : "bad block tag");

@@ -1,5 +1,6 @@
 #include "taut/plugin/params.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -17,12 +18,12 @@ std::string toml_position(const toml::source_region& where, const std::string& f
 
 Params make_params(std::shared_ptr<toml::table> document, const toml::table& table,
                    std::string instance_id, std::string source) {
-  auto impl = std::make_shared<Params::Impl>();
+  auto impl = std::make_shared<ParamsAccess::Impl>();
   impl->document = std::move(document);
   impl->table = &table;
   impl->instance_id = std::move(instance_id);
   impl->source = std::move(source);
-  return Params(std::move(impl));
+  return ParamsAccess::make(std::move(impl));
 }
 
 Params::Params() : impl_(std::make_shared<Impl>()) {}
@@ -45,7 +46,7 @@ Params Params::from_toml(std::string_view text, std::string_view source) {
 const std::string& Params::instance_id() const { return impl_->instance_id; }
 
 namespace {
-const toml::node* lookup(const Params::Impl& impl, std::string_view key) {
+const toml::node* lookup(const ParamsAccess::Impl& impl, std::string_view key) {
   if (!impl.table) return nullptr;
   impl.read.emplace(key);
   return impl.table->get(key);
@@ -67,6 +68,31 @@ std::int64_t Params::get_int(std::string_view key, std::int64_t fallback) const 
   if (!n) return fallback;
   if (auto v = n->value_exact<std::int64_t>()) return *v;
   fail(key, "must be an integer");
+}
+
+namespace {
+template <class T>
+std::string range_text(T lo, T hi) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "must be in [" << lo << ", " << hi << "]";
+  return os.str();
+}
+}  // namespace
+
+std::int64_t Params::get_int(std::string_view key, std::int64_t fallback, std::int64_t lo, std::int64_t hi,
+                             std::string_view message) const {
+  const std::int64_t v = get_int(key, fallback);
+  if (v < lo || v > hi) fail(key, message.empty() ? range_text(lo, hi) : std::string(message));
+  return v;
+}
+
+double Params::get_double(std::string_view key, double fallback, double lo, double hi,
+                          std::string_view message) const {
+  const double v = get_double(key, fallback);
+  if (!std::isfinite(v) || v < lo || v > hi)
+    fail(key, message.empty() ? range_text(lo, hi) : std::string(message));
+  return v;
 }
 
 bool Params::get_bool(std::string_view key, bool fallback) const {

@@ -5,7 +5,9 @@
 // window, so neither side holds the run in memory.
 //
 // Layout: one text line `taut-plan-compact 1`, one JSON line
-// {"map","width","height","agents":[{"id","radius","start":[x,y]}]}, then
+// {"map","width","height","map_hash","agents":[{"id","radius","start":[x,y]}]}
+// ("map" and "map_hash" as in a plan file, see plan_file.hpp; files without
+// a hash read as before), then
 // binary window blocks: 'W', the window's start time (little-endian f64), and
 // per agent a varint waypoint count followed by its waypoints. A waypoint is
 // a tag byte: 2 = "where the agent ended the previous window, at the window's
@@ -23,6 +25,8 @@
 #include "taut/core/grid.hpp"
 #include "taut/core/trajectory.hpp"
 #include "taut/core/validator.hpp"
+#include "taut/io/plan_file.hpp"
+#include "taut/io/atomic_write.hpp"
 
 namespace taut {
 
@@ -32,10 +36,11 @@ struct CompactPlanHeader {
   int height = 0;
   std::vector<Agent> agents;
   std::vector<Cell> starts;
+  std::string map_hash;  // map_hash() of the grid; empty: not recorded
 };
 
-// Writes to a temporary file beside `path`; finish() renames it into place,
-// destroying an unfinished writer removes it (no half-written output).
+// Writes through an AtomicWrite (taut/io/atomic_write.hpp): finish() puts the
+// file in place, destroying an unfinished writer leaves the old one.
 class TAUT_API CompactPlanWriter {
  public:
   CompactPlanWriter(const std::string& path, const CompactPlanHeader& header);
@@ -51,16 +56,15 @@ class TAUT_API CompactPlanWriter {
  private:
   void put(const void* data, std::size_t n);
   void put_varint(std::uint64_t v);
-  std::string path_, temp_;
-  std::FILE* file_ = nullptr;
+  std::unique_ptr<AtomicWrite> out_;
   std::vector<Waypoint> last_;  // each agent's last waypoint so far
   std::size_t bytes_ = 0;
-  std::string buffer_;
 };
 
 class TAUT_API CompactPlanReader {
  public:
-  // Throws Error(InputError) "file: ..." if it is not a compact plan.
+  // Throws Error(InputError) "file:line:col: ..." if it is not a compact plan
+  // or its header is malformed.
   explicit CompactPlanReader(const std::string& path);
   ~CompactPlanReader();
   CompactPlanReader(const CompactPlanReader&) = delete;
@@ -85,7 +89,8 @@ class TAUT_API CompactPlanReader {
   long window_ = 0;
 };
 
-// True iff the file starts like a compact plan.
+// True iff the file starts like a compact plan. Throws Error(InputError) for
+// a path that is not a regular file (taut/io/input_file.hpp).
 TAUT_API bool is_compact_plan(const std::string& path);
 
 struct CompactValidation {
@@ -97,6 +102,10 @@ struct CompactValidation {
 // Validates window by window: exact, because every window starts at the time
 // the previous one ends and agents hold still outside their window.
 TAUT_API CompactValidation validate_compact_plan(const Grid& grid, const std::string& path);
+
+// The whole run as one plan (each agent's windows joined; its goal is where
+// it ends, rounded to a cell). Throws Error(InputError) naming `path`.
+TAUT_API PlanFile read_compact_plan(const std::string& path);
 
 // Writes the `taut-plan` JSON form (atomically), holding at most about
 // `memory_bytes` of waypoints at a time (several passes over the compact file).
