@@ -129,10 +129,8 @@ double plan_length(const PyPlan& p) {
 
 const Grid& grid_for(const PyPlan& p, const std::shared_ptr<Grid>& given) {
   if (given) {
-    if (given->width() != p.file.width || given->height() != p.file.height)
-      raise(Code::InputError, "the plan is for a " + std::to_string(p.file.width) + "x" + std::to_string(p.file.height) +
-                                  " map, the grid is " + std::to_string(given->width()) + "x" +
-                                  std::to_string(given->height()));
+    // As taut validate checks it: the size, then the hash the plan records.
+    check_plan_map("the plan", p.file.width, p.file.height, p.file.map_hash, *given, "'" + given->name + "'");
     return *given;
   }
   if (!p.grid) raise(Code::UsageError, "this plan was read from a file: give its grid (grid=taut.load_map(...))");

@@ -77,6 +77,10 @@ def test_save_load_validate(tmp_path, berlin, berlin_plan):
         taut.validate(back)
     with pytest.raises(taut.InputError, match="plan is for a 256x256 map"):
         taut.validate(back, taut.Grid(np.zeros((4, 5), dtype=bool)))
+    other = np.array(grid.blocked)  # the same size, one cell more blocked
+    other[0, 0] = not other[0, 0]
+    with pytest.raises(taut.InputError, match="differs from the one the plan was made on"):
+        taut.validate(back, taut.Grid(other))
     assert r_cli_validates(path)
 
 
