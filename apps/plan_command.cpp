@@ -23,7 +23,9 @@
 #include "path_clash.hpp"
 #include "plugin_path_option.hpp"
 #include "seed_option.hpp"
+#include "to_plan_file.hpp"
 #include "taut/io/instance.hpp"
+#include "taut/io/map_file.hpp"
 #include "taut/io/movingai.hpp"
 #include "taut/io/plan_file.hpp"
 #include "taut/runtime/pipeline.hpp"
@@ -35,6 +37,7 @@ namespace {
 struct PlanOptions {
   std::string map, scen, config, out;
   std::string format = "json";
+  std::string unknown;  // a ROS map's unknown cells: "blocked" or "free" ("" = the graph stage's say)
   std::vector<std::string> plugin_paths;
   int agents = 0;
   int random = 0;
@@ -44,26 +47,6 @@ struct PlanOptions {
   bool quiet = false;
   bool keep_invalid = false;
 };
-
-// `map` is the --map path as given (empty under a graph stage).
-PlanFile to_plan_file(const Grid& grid, const std::string& map, const Query& q, const PipelineResult& r) {
-  PlanFile f;
-  f.map = map.empty() ? grid.name : map;
-  f.width = grid.width();
-  f.height = grid.height();
-  f.map_hash = map_hash(grid);
-  f.agents = q.agents;
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    f.starts.push_back(grid.cell(q.starts[i]));
-    f.goals.push_back(grid.cell(q.goals[i]));
-  }
-  f.trajectories = r.trajectories;
-  f.solved = r.solved;
-  f.stats = r.stats;
-  for (const StageTiming& t : r.timings) f.timings_ms[t.stage] += t.ms;
-  f.timings_ms["total"] = r.total_ms;
-  return f;
-}
 
 // The process's peak resident memory so far, in MiB (Linux: ru_maxrss in KiB).
 double peak_memory_mb() {
@@ -160,10 +143,14 @@ int run_plan(const PlanOptions& o) {
   const double radius = o.radius.value_or(pipeline.settings().radius);
   if (!(radius > 0.0 && radius < 0.5))
     return report_error(static_cast<int>(Code::UsageError), "plan: --radius must be in (0, 0.5)");
+  if (!o.unknown.empty() && pipeline.has_graph_stage())
+    return report_error(static_cast<int>(Code::UsageError),
+                        "plan: --unknown is for --map; the pipeline's graph stage has its own `unknown` key");
   const Deadline deadline = pipeline.deadline(interrupt_flag());
   std::optional<ElapsedTicker> ticker;
   ticker.emplace(ticker_title(pipeline), pipeline.settings().time_limit, !o.quiet);
-  const Grid grid = pipeline.build_graph({o.map}, deadline);
+  const Grid grid = o.unknown.empty() ? pipeline.build_graph({o.map}, deadline)
+                                      : read_map(o.map, o.unknown == "free" ? UnknownCells::Free : UnknownCells::Blocked);
   Query q = o.scen.empty() ? random_query(grid, o.random, radius, o.seed)
                            : query_from_scenario(grid, read_scenario(o.scen), o.agents, radius);
   q.seed = o.seed;
@@ -189,7 +176,9 @@ int run_plan(const PlanOptions& o) {
 void add_plan_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<PlanOptions>();
   CLI::App* cmd = app.add_subcommand("plan", "Plan one multi-agent query through a pipeline");
-  cmd->add_option("--map", o->map, "MovingAI .map file (unless the pipeline has a graph stage)");
+  cmd->add_option("--map", o->map, "MovingAI .map or ROS map_server .yaml (unless the pipeline has a graph stage)");
+  cmd->add_option("--unknown", o->unknown, "how a ROS map's unknown cells plan (default blocked)")
+      ->check(CLI::IsMember({"blocked", "free"}));
   cmd->add_option("--scen", o->scen, "MovingAI .scen file: plan its first --agents entries");
   cmd->add_option("--agents", o->agents, "number of scenario entries to plan");
   cmd->add_option("--random", o->random, "plan N random start/goal pairs instead of a scenario");

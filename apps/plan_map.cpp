@@ -5,7 +5,7 @@
 #include "interrupt.hpp"
 #include "plugin_path_option.hpp"
 #include "taut/core/status.hpp"
-#include "taut/io/movingai.hpp"
+#include "taut/io/map_file.hpp"
 #include "taut/runtime/pipeline.hpp"
 
 namespace taut::cli {
@@ -17,6 +17,10 @@ namespace {
 bool is_octomap(const std::string& path) {
   const std::string ext = fs::path(path).extension().string();
   return ext == ".bt" || ext == ".ot";
+}
+
+UnknownCells unknown_cells(const PlanMapOptions& o) {
+  return o.unknown == "free" ? UnknownCells::Free : UnknownCells::Blocked;
 }
 
 bool is_file(const fs::path& p) {
@@ -42,13 +46,16 @@ std::string recorded_map_path(const std::string& command, const std::string& pla
 PlanGrid load_plan_grid(const std::string& command, const std::string& plan_path, const std::string& recorded,
                         const PlanMapOptions& o) {
   if (o.config.empty()) {
-    if (!o.map.empty()) return {read_movingai_map(o.map), o.map};
+    if (!o.map.empty()) return {read_map(o.map, unknown_cells(o)), o.map};
     if (is_octomap(recorded))
       throw Error(Code::UsageError, command + ": " + plan_path + " was made on a slice of " + recorded +
                                         ": give --config C.toml, the pipeline that sliced it");
     const std::string path = recorded_map_path(command, plan_path, recorded);
-    return {read_movingai_map(path), path};
+    return {read_map(path, unknown_cells(o)), path};
   }
+  if (!o.unknown.empty())
+    throw Error(Code::UsageError, command + ": --unknown is for a ROS --map; the graph stage of " + o.config +
+                                      " has its own `unknown` key");
   Registry registry;
   add_plugin_paths(registry, o.plugin_paths);
   Pipeline pipeline = Pipeline::from_file(o.config, registry);
@@ -56,6 +63,16 @@ PlanGrid load_plan_grid(const std::string& command, const std::string& plan_path
   if (map.empty() && !pipeline.has_graph_stage()) map = recorded_map_path(command, plan_path, recorded);
   Grid grid = pipeline.build_graph({map}, pipeline.deadline(interrupt_flag()));
   return {std::move(grid), map.empty() ? o.config + "'s graph" : map};
+}
+
+void add_plan_map_options(CLI::App* cmd, PlanMapOptions& o) {
+  cmd->add_option("--map", o.map,
+                  "the map the plan is for, MovingAI .map or ROS map_server .yaml (default: the map the plan records)");
+  cmd->add_option("--unknown", o.unknown, "how a ROS map's unknown cells count (default blocked)")
+      ->check(CLI::IsMember({"blocked", "free"}));
+  cmd->add_option("--config", o.config,
+                  "a pipeline TOML whose graph stage builds the plan's grid (e.g. configs/octomap.toml)");
+  add_plugin_path_option(cmd, o.plugin_paths);
 }
 
 }  // namespace taut::cli

@@ -3,9 +3,12 @@
 // --map, the graph stage of a pipeline (--config, e.g. an OctoMap slice), or,
 // when neither names it, the map the plan records, looked for beside the plan
 // file first and then as recorded. The caller checks it is the plan's map
-// (size and hash, check_plan_map).
+// (size and hash, check_plan_map). A ROS map_server .yaml is read with its
+// unknown cells as --unknown says (blocked unless "free").
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "taut/core/grid.hpp"
 
@@ -15,7 +18,11 @@ struct PlanMapOptions {
   std::string map;                        // --map
   std::string config;                     // --config
   std::vector<std::string> plugin_paths;  // --plugin-path
+  std::string unknown;                    // --unknown: "blocked", "free" or "" (not given: blocked)
 };
+
+// Adds --map, --config, --plugin-path and --unknown to `cmd`.
+void add_plan_map_options(CLI::App* cmd, PlanMapOptions& options);
 
 struct PlanGrid {
   Grid grid;
@@ -24,7 +31,8 @@ struct PlanGrid {
 
 // `command` names the subcommand in messages; `recorded` is the plan's "map".
 // Throws Error(InputError) when the recorded map is not found, and
-// Error(UsageError) when it cannot be read without --config (an OctoMap).
+// Error(UsageError) when it cannot be read without --config (an OctoMap), or
+// when --unknown is given with --config (the graph stage has its own key).
 PlanGrid load_plan_grid(const std::string& command, const std::string& plan_path, const std::string& recorded,
                         const PlanMapOptions& options);
 

@@ -11,7 +11,6 @@
 
 #include "commands.hpp"
 #include "plan_map.hpp"
-#include "plugin_path_option.hpp"
 #include "render/picture_layout.hpp"
 #include "path_clash.hpp"
 #include "render/plan_drawing.hpp"
@@ -112,10 +111,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "render", "Draw a plan: .svg or .png (the whole plan), or .html (a self-contained animated viewer)");
   cmd->add_option("plan", o->sources.plan, "plan file: taut plan JSON, or taut run output (.json or compact .tpc)")->required();
-  cmd->add_option("--map", o->grid.map, "the MovingAI .map the plan is for (default: the map the plan records)");
-  cmd->add_option("--config", o->grid.config,
-                  "a pipeline TOML whose graph stage builds the plan's grid (e.g. configs/octomap.toml)");
-  add_plugin_path_option(cmd, o->grid.plugin_paths);
+  add_plan_map_options(cmd, o->grid);
   cmd->add_option("--out", o->out, "output file: .svg, .png or .html")->required();
   cmd->add_option("--raw", o->sources.raw,
                   "the raw grid plan to overlay: taut plan --format mapf-vis output, or a plan file");

@@ -1,7 +1,8 @@
 // taut validate: check a plan file with the exact continuous-time validator.
-// The grid comes from --map (a MovingAI file), from a pipeline's graph stage
-// (--config, e.g. an OctoMap slice), the same way `taut plan` built it, or
-// from the map the plan records; it must be the plan's map (size and hash).
+// The grid comes from --map (a MovingAI .map or a ROS map_server .yaml),
+// from a pipeline's graph stage (--config, e.g. an OctoMap slice), the same
+// way `taut plan` built it, or from the map the plan records; it must be the
+// plan's map (size and hash).
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -10,7 +11,6 @@
 #include "validate_compact.hpp"
 #include "taut/io/compact_plan.hpp"
 #include "plan_map.hpp"
-#include "plugin_path_option.hpp"
 #include "taut/core/status.hpp"
 #include "taut/core/validator.hpp"
 #include "taut/io/plan_file.hpp"
@@ -98,10 +98,7 @@ void add_validate_command(CLI::App& app, int& exit_code) {
       "validate", "Check a plan file: exit 0 iff collision-free in continuous time and inside the map");
   cmd->add_option("plan", o->plan, "plan file: taut plan JSON, or taut run output (.json or compact .tpc)")
       ->required();
-  cmd->add_option("--map", o->grid.map, "the MovingAI .map the plan is for (default: the map the plan records)");
-  cmd->add_option("--config", o->grid.config,
-                  "a pipeline TOML whose graph stage builds the plan's grid (e.g. configs/octomap.toml)");
-  add_plugin_path_option(cmd, o->grid.plugin_paths);
+  add_plan_map_options(cmd, o->grid);
   cmd->add_option("--show", o->show, "how many problems to list (default 10)");
   cmd->add_option("--events", o->events,
                   "a run's events file (taut run --events): also check that no agent enters a closed cell, "

@@ -18,6 +18,7 @@
 #include "taut/io/lorr.hpp"
 #include "taut/io/movingai.hpp"
 #include "taut/io/plan_file.hpp"
+#include "taut/io/ros_map.hpp"
 #include "taut/io/timed_tasks.hpp"
 #include "taut/runtime/lifelong_config.hpp"
 #include "taut/runtime/pipeline.hpp"
@@ -43,6 +44,7 @@ std::vector<Reader> readers() {
   static Registry registry;
   return {
       {"map", Code::InputError, [](const std::string& p) { read_movingai_map(p); }},
+      {"ros map", Code::InputError, [](const std::string& p) { read_ros_map(p); }},
       {"scenario", Code::InputError, [](const std::string& p) { read_scenario(p); }},
       {"plan", Code::InputError, [](const std::string& p) { read_plan_file(p); }},
       {"lorr problem", Code::InputError, [](const std::string& p) { read_lorr_problem(p); }},
