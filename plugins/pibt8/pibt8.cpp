@@ -291,7 +291,12 @@ Status Pibt8Generator::plan(const Problem& problem, int connectivity, std::int64
 
   const auto t0 = std::chrono::steady_clock::now();
   Status status = Status::success();
-  if (query.horizon == 0 && options_.search == Search::Lacam) {
+  const bool lacam = query.horizon == 0 && options_.search == Search::Lacam;
+  if (lacam && query.any_held())
+    return Status::error(Code::ConfigError,
+                         "pibt8: search = \"lacam\" cannot keep held agents in place (Query::held); "
+                         "plan windows (horizon > 0) or set search = \"none\"");
+  if (lacam) {
     Lacam lacam(pibt, cache_.moves(), priorities, query.goals, seed);
     LacamResult result;
     LacamLimits limits{options_.max_steps, options_.max_nodes,
@@ -351,6 +356,11 @@ Status Pibt8Generator::plan(const Problem& problem, int connectivity, std::int64
         if (query.starts[i] != query.goals[i]) values[i] += float(query.waited[i]);
     std::vector<std::int32_t> order;
     Configuration next;
+    // Held agents stay in their start cells: fixed before the others plan.
+    std::vector<Constraint> stay;
+    for (std::size_t i = 0; i < query.size(); ++i)
+      if (query.is_held(i)) stay.push_back({std::int32_t(i), query.starts[i]});
+    std::int64_t all_waits = 0;
     if (options_.guidance && query.horizon > 0) {
       const auto tg = std::chrono::steady_clock::now();
       guidance_.attach(cache_.moves(), query.size(), options_.guide);
@@ -373,8 +383,11 @@ Status Pibt8Generator::plan(const Problem& problem, int connectivity, std::int64
         break;
       }
       Priorities::order(values, order);
-      if (!pibt.next(out.configs.back(), order, {}, next))
-        return Status::error(Code::InternalError, "pibt8: an unconstrained step failed");
+      if (!pibt.next(out.configs.back(), order, stay, next)) {
+        if (stay.empty()) return Status::error(Code::InternalError, "pibt8: an unconstrained step failed");
+        next = out.configs.back();  // no step around the held agents: everyone waits, always safe
+        ++all_waits;
+      }
       priorities.advance(values, next);
       if (options_.guidance && query.horizon > 0) guidance_.advance(next.data());
       out.configs.push_back(next);
@@ -382,6 +395,8 @@ Status Pibt8Generator::plan(const Problem& problem, int connectivity, std::int64
         return tables_do_not_fit(problem, cache_.bytes(), "to plan one step after they were searched again");
     }
     stats["pibt_calls"] = double(out.steps());
+    stats["held_agents"] = double(stay.size());
+    stats["held_all_waits"] = double(all_waits);
   }
   out.reached_goals = out.configs.back() == query.goals;
   std::size_t short_of_goal = 0;

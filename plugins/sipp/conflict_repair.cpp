@@ -148,6 +148,7 @@ void ConflictRepair::mark_corridor(int agent, int k0, int k1) {
 }
 
 bool ConflictRepair::replan(int agent, double contact, const Deadline& budget, RepairStats& stats) {
+  if (problem_.query.is_held(std::size_t(agent))) return false;  // it stays where it is
   const RawPath& rp = raw(agent);
   const Trajectory& tr = trajs_[agent];
   const StretchEnds ends = stretch_ends(rp, tr, contact, options_.start_anchors,
@@ -206,7 +207,11 @@ void ConflictRepair::process(RepairStats& stats) {
     const double tc = *hit;
     // The agent with more path left after the contact keeps its trajectory.
     const double ra = remaining_length(trajs_[a], tc), rb = remaining_length(trajs_[b], tc);
-    const int high = ra >= rb ? a : b;
+    // A held agent always keeps its trajectory (two held agents never meet:
+    // both stand on their own start cells).
+    const bool a_keeps = problem_.query.is_held(std::size_t(a)) ||
+                         (!problem_.query.is_held(std::size_t(b)) && ra >= rb);
+    const int high = a_keeps ? a : b;
     const int low = high == a ? b : a;
     int& tries = attempts_[{a, b}];
     if (sipp_allowed() && tries < options_.max_pair_attempts) {

@@ -8,7 +8,8 @@
 // for whatever SIPP cannot fix. Repeats until the validator passes.
 //
 // Priority: the agent with more remaining path length after the first
-// contact keeps its trajectory; ties go to the lower index. When neither
+// contact keeps its trajectory; ties go to the lower index; a held agent
+// (Query::held) always keeps it and is never replanned. When neither
 // agent can be replanned, the agent that is off its raw plan at the contact
 // (the lower-priority one if both are) goes back to its raw moves for the
 // stretch around the contact. Raw stretches are collision-free against each

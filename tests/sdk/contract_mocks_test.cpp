@@ -100,6 +100,11 @@ TEST(GeneratorContractCanFail, ClaimingGoalsWithoutMovingIsCaught) {
   EXPECT_TRUE(mentions(check_generator_reaches_goals_legally(make), "says every agent reached its goal"));
 }
 
+TEST(GeneratorContractCanFail, MovingAHeldAgentIsCaught) {
+  const auto make = mock<ConfigurationGenerator>("mock_line");  // walks every agent to its goal
+  EXPECT_TRUE(mentions(check_generator_keeps_held_agents(make), "is held (query.held) but moves"));
+}
+
 TEST(GeneratorContractCanFail, WalkingThroughWallsIsCaught) {
   const auto make = mock<ConfigurationGenerator>("mock_line");  // x then y, blind to walls
   EXPECT_TRUE(mentions(check_generator_reaches_goals_legally(make), "not a free cell"));

@@ -14,6 +14,10 @@ double Query::max_radius() const {
   return r;
 }
 
+bool Query::any_held() const {
+  return std::any_of(held.begin(), held.end(), [](std::uint8_t h) { return h != 0; });
+}
+
 namespace {
 std::string cell_text(const Grid& g, CellId c) {
   return "(" + std::to_string(g.x_of(c)) + ", " + std::to_string(g.y_of(c)) + ")";
@@ -25,6 +29,9 @@ void check_query(const Grid& grid, const Query& q) {
     throw Error(Code::InputError, "query has " + std::to_string(q.agents.size()) + " agents but " +
                                       std::to_string(q.starts.size()) + " starts and " +
                                       std::to_string(q.goals.size()) + " goals");
+  if (!q.held.empty() && q.held.size() != q.agents.size())
+    throw Error(Code::InputError, "query has " + std::to_string(q.agents.size()) + " agents but " +
+                                      std::to_string(q.held.size()) + " held flags");
   std::unordered_map<CellId, std::size_t> seen_start, seen_goal;
   for (std::size_t i = 0; i < q.agents.size(); ++i) {
     const std::string who = "agent " + std::to_string(q.agents[i].id);

@@ -52,6 +52,7 @@ RunnerOptions read_runner(const Params& p, std::int64_t& steps) {
   if (lag < 0 || lag > 1000000) p.fail("max_lag", "must be 0..1000000 (steps)");
   o.max_lag = int(lag);
   o.hold_laggards = p.get_bool("hold_laggards", o.hold_laggards);
+  o.plan_around_held = p.get_bool("plan_around_held", o.plan_around_held);
   o.replan_after_delay = p.get_bool("replan_after_delay", o.replan_after_delay);
   (void)p.get_string("problem", "");  // read by lifelong_default_problem()
   steps = p.get_int("steps", steps);

@@ -43,6 +43,10 @@ std::string check_endpoints(const Grid& grid, const Query& q, const std::vector<
       return "agent " + std::to_string(i) + " does not start at its start cell";
     if (reached_goals && (trajs[i].waypoints.back().pos() - cell_centre(grid, q.goals[i])).norm() > 1e-9)
       return "agent " + std::to_string(i) + " does not end at its goal";
+    if (q.is_held(i))
+      for (const Waypoint& w : trajs[i].waypoints)
+        if ((w.pos() - cell_centre(grid, q.starts[i])).norm() > 1e-9)
+          return "agent " + std::to_string(i) + " is held in its start cell but moves at t=" + std::to_string(w.t);
   }
   return {};
 }
@@ -60,6 +64,12 @@ std::string check_raw_plan(const Query& q, const DiscretePlan& raw) {
   if (raw.configs.front() != q.starts) return "generator's first configuration is not the starts";
   if (raw.reached_goals && raw.configs.back() != q.goals)
     return "generator says every agent reached its goal, but its last configuration is not the goals";
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (q.is_held(i))
+      for (std::size_t k = 0; k < raw.configs.size(); ++k)
+        if (raw.configs[k][i] != q.starts[i])
+          return "agent " + std::to_string(i) + " is held in its start cell but the generator moves it at step " +
+                 std::to_string(k);
   return {};
 }
 

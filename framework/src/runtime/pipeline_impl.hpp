@@ -45,7 +45,8 @@ std::unique_ptr<PipelineAccess::Impl> build_pipeline(const std::string& toml, co
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0);
 std::string describe_failure(const ValidationReport& v);
-// Starts must stay starts; goals must be reached when `reached_goals`.
+// Starts must stay starts; goals must be reached when `reached_goals`; held
+// agents (Query::held) never leave their start cells.
 std::string check_endpoints(const Grid& grid, const Query& q, const std::vector<Trajectory>& trajs,
                             bool reached_goals);
 // The query the stages see: `query` with the pipeline's lanes, fitted to the

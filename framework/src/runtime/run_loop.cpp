@@ -56,7 +56,9 @@ Query RunLoop::window_query(const std::vector<std::int32_t>& active, const Grid&
     }
     q.goals.push_back(g);
     q.waited.push_back(escape_until_[i] >= 0 ? 0 : waited_[i]);  // a detour yields
+    q.held.push_back(plan_held_[i]);
   }
+  if (!q.any_held()) q.held.clear();
   return q;
 }
 
@@ -67,7 +69,8 @@ int RunLoop::cut(const DiscretePlan& raw, int commit, const std::vector<std::int
   for (int k = 1; k < commit; ++k)
     for (std::size_t j = 0; j < active.size(); ++j) {
       const std::size_t i = std::size_t(active[j]);
-      if (raw.configs[k][j] != goal_[i] || !board_.has_task(std::int32_t(i)) || lagging(i)) continue;
+      if (raw.configs[k][j] != goal_[i] || !board_.has_task(std::int32_t(i)) || lagging(i) || plan_held_[i])
+        continue;
       if (options_.replan_early == ReplanEarly::Goal) return k;
       if (waiting) return k;  // Assign: agent i may finish and take a waiting task
     }
@@ -158,17 +161,30 @@ bool RunLoop::time_to_plan(std::int64_t steps) const {
   return *hi == plan_time_ && plan_time_ - *lo <= options_.max_lag;
 }
 
+// An agent still executing earlier windows (hold_laggards) or held by a delay
+// at wall step `step` cannot follow the window as planned: with
+// plan_around_held the window holds it in place (Query::held) and the others
+// plan around it; without, it is planned to wait (its goal is its cell) but
+// may be pushed. A lagging agent runs those waits at once when it gets there.
+void RunLoop::mark_held(std::int64_t step) {
+  plan_held_.assign(n_, 0);
+  for (std::size_t i = 0; i < n_; ++i) {
+    const bool lags = options_.hold_laggards && lagging(i);
+    if (options_.plan_around_held && (lags || delayed_until_[i] > step))
+      plan_held_[i] = 1;
+    else if (lags || broken_[i])
+      goal_[i] = pos_[i];
+  }
+}
+
 // Plans and commits the next window from the committed plan's end. `stop`:
 // the deadline passed while planning (status says so).
-Status RunLoop::plan(std::int64_t steps, const Deadline& deadline, bool& stop) {
+Status RunLoop::plan(std::int64_t step, std::int64_t steps, const Deadline& deadline, bool& stop) {
   const double cpu0 = cpu_now_ms();
   if (need_assign_)
     if (Status st = assign(plan_time_); !st.ok()) return st;
   set_goals(plan_time_);
-  // An agent still executing earlier windows is planned to wait where its
-  // committed plan ends; it runs those waits at once when it gets there.
-  for (std::size_t i = 0; i < n_; ++i)
-    if ((options_.hold_laggards && lagging(i)) || broken_[i]) goal_[i] = pos_[i];
+  mark_held(step);
   const int every = delayed_since_plan_ && options_.replan_after_delay ? 1 : options_.replan_every;
   delayed_since_plan_ = false;
   const int length = int(std::min<std::int64_t>(every, steps - plan_time_));
@@ -198,7 +214,7 @@ Status RunLoop::run(std::int64_t steps, const Deadline& deadline) {
     if (time_to_plan(steps)) {
       if (Status st = emit_window(step); !st.ok()) return st;
       bool stop = false;
-      if (Status st = plan(steps, deadline, stop); !st.ok()) {
+      if (Status st = plan(step, steps, deadline, stop); !st.ok()) {
         if (!stop) return st;
         status = stopped(st.code, step);
         break;

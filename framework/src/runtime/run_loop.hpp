@@ -55,7 +55,10 @@ class RunLoop {
   void fail(std::size_t agent, std::int32_t duration, std::int64_t step);
   // run_loop.cpp
   bool time_to_plan(std::int64_t steps) const;
-  Status plan(std::int64_t steps, const Deadline& deadline, bool& stop);
+  // `step`: the wall step the window is planned at.
+  Status plan(std::int64_t step, std::int64_t steps, const Deadline& deadline, bool& stop);
+  // Which agents the window holds in place (Query::held) planned at wall step `step`.
+  void mark_held(std::int64_t step);
   // The agents the pipeline plans (not broken down), the grid it plans on
   // (broken-down agents' cells blocked) and their query.
   Query window_query(const std::vector<std::int32_t>& active, const Grid& grid, int length);
@@ -126,6 +129,8 @@ class RunLoop {
   std::vector<CellId> cell_;
   std::vector<std::int64_t> delayed_until_;
   std::vector<std::uint8_t> held_, go_, available_;
+  // The agents the window being planned holds in place: lagging or delayed.
+  std::vector<std::uint8_t> plan_held_;
   std::vector<DelayEvent> delay_events_;
   // Floor events: the file's (sorted by step) and how far they are applied;
   // broken-down agents and until when (INT64_MAX: for good).

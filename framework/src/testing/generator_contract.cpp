@@ -152,6 +152,37 @@ Violations check_generator_windows(const GeneratorFactory& make) {
   return v;
 }
 
+Violations check_generator_keeps_held_agents(const GeneratorFactory& make) {
+  Violations v;
+  for (const ResolverCase& base : generator_cases()) {
+    auto g = make_or_note(make, v);
+    if (!g) return v;
+    Query q = base.query;
+    q.horizon = 6;
+    q.held.assign(q.size(), 0);
+    for (std::size_t i = 0; i < q.size(); i += 3) q.held[i] = 1;
+    const std::string name = base.name + " window with held agents";
+    const Outcome o = run(*g, base.grid, q, Deadline::in_seconds(60));
+    if (!o.status.ok()) {
+      v.push_back(name + ": generate() failed: " + o.status.describe());
+      continue;
+    }
+    if (o.plan.steps() != q.horizon)
+      v.push_back(name + ": planned " + std::to_string(o.plan.steps()) + " steps, the horizon is " +
+                  std::to_string(q.horizon));
+    bool moved = false;
+    for (std::size_t i = 0; i < q.size() && !moved; ++i)
+      for (std::size_t k = 0; k < o.plan.configs.size() && !moved; ++k)
+        if (q.is_held(i) && i < o.plan.configs[k].size() && o.plan.configs[k][i] != q.starts[i]) {
+          v.push_back(name + ": agent " + std::to_string(i) + " is held (query.held) but moves to " +
+                      cell_text(base.grid, o.plan.configs[k][i]) + " at step " + std::to_string(k));
+          moved = true;
+        }
+    for (std::string& s : plan_violations(name, base.grid, q, o.plan)) v.push_back(std::move(s));
+  }
+  return v;
+}
+
 Violations check_generator_expired_deadline(const GeneratorFactory& make) {
   Violations v;
   for (const ResolverCase& c : generator_cases()) {
@@ -199,6 +230,9 @@ TEST_P(GeneratorContract, ReportsUnreachableGoals) {
 }
 TEST_P(GeneratorContract, KeepsTheHorizonAndContinuesAWindow) {
   expect_none(check_generator_windows(GetParam().make));
+}
+TEST_P(GeneratorContract, KeepsHeldAgentsInTheirStartCells) {
+  expect_none(check_generator_keeps_held_agents(GetParam().make));
 }
 TEST_P(GeneratorContract, ExpiredDeadlineGivesTimeoutOrAFinishedPlan) {
   expect_none(check_generator_expired_deadline(GetParam().make));

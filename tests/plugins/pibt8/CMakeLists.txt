@@ -13,6 +13,7 @@ taut_add_test(pibt8_test
     ${CMAKE_CURRENT_SOURCE_DIR}/eager_tables_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/grid_moves_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/guidance_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/held_agents_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/lacam_star_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/one_way_corridors_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/pibt8_fuzz_test.cpp

@@ -164,6 +164,33 @@ TEST(SippResolver, MostRandomConflictsAreFixedBySipp) {
   EXPECT_GE(sipp, 0.8 * (sipp + rev)) << sipp << " by SIPP, " << rev << " reverted";
 }
 
+// A stands still at (4, 2), held (Query::held); B's raw moves bend around it,
+// its smoothed chord runs straight through A's cell. A has no path left after
+// the contact, so by length it would be the one replanned: held, it keeps its
+// place and B is repaired instead, with or without try_both.
+TEST(SippResolver, NeverReplansAHeldAgent) {
+  ResolverCase c;
+  c.name = "held_agent_in_the_way";
+  c.grid = Grid(9, 5);
+  const std::vector<Cell> a(9, Cell{4, 2});
+  const std::vector<Cell> b{{0, 2}, {1, 2}, {2, 2}, {3, 1}, {4, 1}, {5, 1}, {6, 2}, {7, 2}, {8, 2}};
+  c.raw = plan_from_paths(c.grid, {a, b});
+  c.query = query_for_plan(c.raw);
+  c.query.held = {1, 0};
+  c.input = {Trajectory{{{0, 4, 2}, {8, 4, 2}}}, Trajectory{{{0, 0, 2}, {8, 8, 2}}}};
+  expect_preconditions(c);
+  for (const std::string params : {"", "try_both = false"}) {
+    const Outcome run = resolve(c, params);
+    ASSERT_TRUE(run.status.ok()) << run.status.describe();
+    EXPECT_TRUE(validate(c.grid, run.out, radii_of(c.query)).ok()) << params;
+    for (const Waypoint& w : run.out[0].waypoints) {
+      EXPECT_EQ(w.x, 4.0) << params << " t " << w.t;
+      EXPECT_EQ(w.y, 2.0) << params << " t " << w.t;
+    }
+    EXPECT_GE(run.stats.at("conflicts_found"), 1.0);
+  }
+}
+
 TEST(SippResolver, RejectsBadParameters) {
   SippResolver r;
   EXPECT_THROW(r.configure(Params::from_toml("time_budget = -1.0")), Error);

@@ -30,8 +30,15 @@ struct Query {
   // default). A pipeline fills them, fitted to the grid, from its [pipeline]
   // settings when the query has none.
   Lanes lanes;
+  // Optional (lifelong windows): empty, or one entry per agent; 1: agent i
+  // stays in its start cell for the whole plan (a robot that is delayed or
+  // still executing earlier windows). Every stage keeps it there; the
+  // pipeline checks that it does. The others plan around it.
+  std::vector<std::uint8_t> held;
 
   std::size_t size() const { return agents.size(); }
+  bool is_held(std::size_t i) const { return i < held.size() && held[i] != 0; }
+  bool any_held() const;
   double max_radius() const;
 };
 
@@ -43,7 +50,8 @@ struct Problem {
 
 // Checks a query against a grid: sizes agree, starts and goals on free cells,
 // no two starts share a cell, nor two goals unless the query is a window
-// (horizon > 0: lifelong goals may coincide), radii in (0, 0.5). Throws
+// (horizon > 0: lifelong goals may coincide), radii in (0, 0.5), `held`
+// empty or one entry per agent. Throws
 // taut::Error(Code::InputError) naming the first offending agent.
 TAUT_API void check_query(const Grid& grid, const Query& query);
 

@@ -86,6 +86,12 @@ struct RunnerOptions {
   // those waits at once); false: it is planned towards its goal like the
   // others, and the lag it gathered stays.
   bool hold_laggards = true;
+  // A window holds in place (Query::held) the agents that cannot follow it:
+  // those still executing earlier windows (with hold_laggards) and those
+  // with a delay running when it is planned. The others plan around them
+  // instead of through their cells, so nobody waits on their stale plans.
+  // false: they are planned (to wait, with hold_laggards) like the others.
+  bool plan_around_held = true;
   // After a delay, the next window commits one step (replans at once).
   bool replan_after_delay = false;
   // Each executed window in which an agent held passes the exact validator

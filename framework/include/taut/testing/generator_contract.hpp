@@ -19,6 +19,8 @@
 //   - a window plans exactly its horizon (query.horizon > 0: that many
 //     steps, no fewer), and a second window from where the first ended
 //     continues legally on the same instance;
+//   - a window keeps its held agents (query.held) in their start cells at
+//     every step and plans the others legally around them;
 //   - an expired deadline gives Timeout with a legal prefix, or ok with a
 //     finished plan; the plan is the same on two runs.
 #include "taut/plugin/configuration_generator.hpp"
@@ -32,6 +34,7 @@ using GeneratorFactory = Factory<ConfigurationGenerator>;
 Violations check_generator_reaches_goals_legally(const GeneratorFactory& make);
 Violations check_generator_reports_unreachable_goals(const GeneratorFactory& make);
 Violations check_generator_windows(const GeneratorFactory& make);
+Violations check_generator_keeps_held_agents(const GeneratorFactory& make);
 Violations check_generator_expired_deadline(const GeneratorFactory& make);
 Violations check_generator_deterministic(const GeneratorFactory& make);
 
