@@ -139,9 +139,13 @@ TEST(Execution, RunnerKeysOfTheExecutionLayer) {
                                    test_support::pipeline_toml(8, false));
   };
   const LifelongConfig c =
-      load_lifelong_config(config("max_lag = 3\nhold_laggards = false\nreplan_after_delay = true\n"), registry());
+      load_lifelong_config(config("max_lag = 3\nhold_laggards = false\nreplan_after_delay = true\n"
+                                  "plan_around_held = false\n"),
+                           registry());
   EXPECT_EQ(c.runner.max_lag, 3);
   EXPECT_FALSE(c.runner.hold_laggards);
+  EXPECT_FALSE(c.runner.plan_around_held);
+  EXPECT_TRUE(RunnerOptions{}.plan_around_held);
   EXPECT_TRUE(c.runner.replan_after_delay);
   for (const char* bad : {"max_lag = -1\n", "max_lag = 4294967296\n"}) {
     try {

@@ -131,7 +131,7 @@ TEST(Execution, RingWithoutDependenciesOverlaps) {
   EXPECT_GT(overlapping, 25);
 }
 
-Trial warehouse(std::uint64_t seed, DelaySource* delays, Executor* executor, bool check) {
+Trial warehouse(std::uint64_t seed, DelaySource* delays, Executor* executor, bool check, bool around = true) {
   Trial r;
   r.grid = read_movingai_map("maps/warehouse-20-40-10-2-1.map");
   std::vector<CellId> free;
@@ -148,6 +148,7 @@ Trial warehouse(std::uint64_t seed, DelaySource* delays, Executor* executor, boo
   assigner->configure(Params());
   RunnerOptions o;
   o.check_executed = check;
+  o.plan_around_held = around;
   execute(r, *source, *assigner, delays, executor, o, 80, seed);
   return r;
 }
@@ -172,10 +173,12 @@ TEST(Execution, SmoothedWarehouseRunUnderDelaysValidatesAndIsDeterministic) {
   EXPECT_EQ(positions[0], positions[1]);
   EXPECT_EQ(stats[0].dependency_waits, stats[1].dependency_waits);
   EXPECT_EQ(stats[0].tasks_finished, stats[1].tasks_finished);
-  // The same delays without the dependencies: overlaps.
+  // The same delays without the dependencies: overlaps (here with the
+  // delayed agents planned like the others; planned around, they are passed
+  // on this sparse floor, and the ring shows the overlaps that remain).
   RandomDelays delays(7, 0.05, 6);
   Watched unsafe(false);
-  Trial r = warehouse(1, &delays, &unsafe, false);
+  Trial r = warehouse(1, &delays, &unsafe, false, false);
   ASSERT_TRUE(r.status.ok());
   EXPECT_FALSE(r.executed_valid());
 }

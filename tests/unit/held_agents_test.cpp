@@ -55,25 +55,32 @@ TEST(PipelineHeld, ASmootherThatMovesAHeldAgentIsAPluginErrorNamingIt) {
   EXPECT_NE(r.status.message.find("agent 1 is held"), std::string::npos) << r.status.message;
 }
 
+// pibt8, string_pull (its greedy and exact pulls) and sipp on a window with
+// every fourth agent held: a stationary raw path stays stationary throughout.
 TEST(PipelineHeld, AWindowOfTheRealStagesKeepsHeldAgentsInPlace) {
   const Grid g = read_movingai_map(std::string(TAUT_SOURCE_DIR) + "/maps/warehouse-20-40-10-2-1.map");
-  Pipeline p = Pipeline::from_string(pipeline_toml(8, true), "t.toml", registry());
   Query q = random_query(g, 200, 0.35, 5, 8);
   q.horizon = 10;
   q.held.assign(q.size(), 0);
   for (std::size_t i = 0; i < q.size(); i += 4) q.held[i] = 1;
-  const PipelineResult r = p.run_window(g, q, 6, Deadline::never());
-  ASSERT_TRUE(r.status.ok()) << r.status.describe();
-  ASSERT_TRUE(r.solved);
-  int moved = 0;
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    const Vec2 s = cell_centre(g, q.starts[i]);
-    for (const Waypoint& w : r.trajectories[i].waypoints) {
-      if (q.is_held(i)) EXPECT_LT((w.pos() - s).norm(), 1e-9) << "held agent " << i << " at t=" << w.t;
-      moved += !q.is_held(i) && (w.pos() - s).norm() > 0.5;
+  for (const char* exact : {"false", "true"}) {
+    std::string toml = pipeline_toml(8, true);
+    const std::string smoother = "[smoother]\ntype = \"string_pull\"\n";
+    toml.replace(toml.find(smoother), smoother.size(), smoother + "exact = " + exact + "\n");
+    Pipeline p = Pipeline::from_string(toml, "t.toml", registry());
+    const PipelineResult r = p.run_window(g, q, 6, Deadline::never());
+    ASSERT_TRUE(r.status.ok()) << r.status.describe();
+    ASSERT_TRUE(r.solved);
+    int moved = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const Vec2 s = cell_centre(g, q.starts[i]);
+      for (const Waypoint& w : r.trajectories[i].waypoints) {
+        if (q.is_held(i)) EXPECT_LT((w.pos() - s).norm(), 1e-9) << "exact " << exact << ": held agent " << i;
+        moved += !q.is_held(i) && (w.pos() - s).norm() > 0.5;
+      }
     }
+    EXPECT_GT(moved, 100);
   }
-  EXPECT_GT(moved, 100);
 }
 
 TEST(PipelineHeld, ABadHeldVectorIsAnInputError) {
