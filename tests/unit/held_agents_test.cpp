@@ -132,6 +132,42 @@ TEST(ExecutionHeld, TheFollowerPassesADelayedLeaderInsteadOfWaitingOnIt) {
   EXPECT_LT(arrival(held), arrival(pushed));
 }
 
+// The same corridor, but the delayed agent is moving: agent 1 leads from
+// (5, 1) to (13, 1), agent 0 follows two cells behind to (12, 1), and the
+// leader is delayed for 12 steps from step 2, in the middle of a committed
+// step. Its plan ends a cell ahead of where it stands; the cell it has not
+// left yet is reserved, so the follower passes it instead of moving up
+// behind it and waiting there (what it does with the reservation off, i.e.
+// hold_laggards = false: the leader is then planned like the others).
+TEST(ExecutionHeld, TheCellsALaggardHasNotLeftAreReserved) {
+  std::int64_t waits[2], arrival[2];
+  for (bool reserve : {false, true}) {
+    Trial r = fleet("type octile\nheight 4\nwidth 14\nmap\n@@@@@@@@@@@@@@\n..............\n"
+                    "..............\n@@@@@@@@@@@@@@\n",
+                    {{3, 1}, {5, 1}});
+    ScriptedSource source({Task{0, 0, {r.grid.id(12, 1)}}, Task{1, 0, {r.grid.id(13, 1)}}});
+    OwnTask assigner;
+    FixedDelays delays({{2, 1, 12}});
+    RunnerOptions o;
+    o.replan_every = 1;
+    o.hold_laggards = reserve;
+    execute(r, source, assigner, &delays, nullptr, o, 40);
+    ASSERT_TRUE(r.status.ok()) << r.status.describe();
+    EXPECT_EQ(r.stats.tasks_finished, 2);
+    EXPECT_TRUE(r.executed_valid());
+    waits[reserve] = r.stats.dependency_waits;
+    arrival[reserve] = std::int64_t(r.rec.positions.size());
+    for (std::size_t k = 0; k < r.rec.positions.size(); ++k)
+      if (r.rec.positions[k][0] == r.grid.id(12, 1)) {
+        arrival[reserve] = std::int64_t(k);
+        break;
+      }
+  }
+  EXPECT_GT(waits[0], 5);
+  EXPECT_LT(waits[1], waits[0]);
+  EXPECT_LT(arrival[1], arrival[0]);
+}
+
 // Random delays on a warehouse: with the laggards and the delayed held, the
 // fleet waits on others less and finishes more, for a fixed seed.
 TEST(ExecutionHeld, HoldingLaggardsAndDelayedAgentsCutsDependencyWaits) {

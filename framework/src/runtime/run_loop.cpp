@@ -58,6 +58,14 @@ Query RunLoop::window_query(const std::vector<std::int32_t>& active, const Grid&
     q.waited.push_back(escape_until_[i] >= 0 ? 0 : waited_[i]);  // a detour yields
     q.held.push_back(plan_held_[i]);
   }
+  for (const auto& [cell, owner] : reserved_) {  // stand-ins, dropped after the window
+    if (broken_[std::size_t(owner)] || !grid.free(cell)) continue;
+    q.agents.push_back(agents_[std::size_t(owner)]);
+    q.starts.push_back(cell);
+    q.goals.push_back(grid.free(goal_[std::size_t(owner)]) ? goal_[std::size_t(owner)] : cell);
+    q.waited.push_back(0);
+    q.held.push_back(1);
+  }
   if (!q.any_held()) q.held.clear();
   return q;
 }
@@ -97,6 +105,10 @@ PipelineResult RunLoop::plan_window(int length, const Deadline& deadline) {
   } else {
     sub = pipeline_.run_window(grid, window_query(active, grid, length), length, deadline,
                                [&](const DiscretePlan& raw) { return cut(raw, length, active); });
+  }
+  if (sub.status.ok() && sub.trajectories.size() > active.size()) {  // drop the stand-ins
+    for (Configuration& c : sub.raw.configs) c.resize(active.size());
+    sub.trajectories.resize(active.size());
   }
   if (all || !sub.status.ok()) return sub;
   // Back to every agent: the broken-down ones stand still.
@@ -165,9 +177,12 @@ bool RunLoop::time_to_plan(std::int64_t steps) const {
 // at wall step `step` cannot follow the window as planned: with
 // plan_around_held the window holds it in place (Query::held) and the others
 // plan around it; without, it is planned to wait (its goal is its cell) but
-// may be pushed. A lagging agent runs those waits at once when it gets there.
+// may be pushed. A lagging agent runs those waits at once when it gets there;
+// the cells it still has to pass before then are reserved (reserved_), so
+// nobody is planned into a cell it has not left yet.
 void RunLoop::mark_held(std::int64_t step) {
   plan_held_.assign(n_, 0);
+  reserved_.clear();
   for (std::size_t i = 0; i < n_; ++i) {
     const bool lags = options_.hold_laggards && lagging(i);
     if (options_.plan_around_held && (lags || delayed_until_[i] > step))
@@ -175,6 +190,21 @@ void RunLoop::mark_held(std::int64_t step) {
     else if (lags || broken_[i])
       goal_[i] = pos_[i];
   }
+  if (!options_.plan_around_held || !options_.hold_laggards) return;
+  taken_.resize(grid_.size(), 0);
+  for (std::size_t i = 0; i < n_; ++i) taken_[pos_[i]] = 1;
+  for (std::size_t i = 0; i < n_; ++i) {
+    if (!lagging(i)) continue;
+    auto reserve = [&](CellId c) {
+      if (taken_[c]) return;
+      taken_[c] = 1;
+      reserved_.push_back({c, std::int32_t(i)});
+    };
+    reserve(cell_[i]);
+    for (const PlannedStep& p : queue_[i]) reserve(p.cell);
+  }
+  for (std::size_t i = 0; i < n_; ++i) taken_[pos_[i]] = 0;
+  for (const auto& [c, owner] : reserved_) taken_[c] = 0;
 }
 
 // Plans and commits the next window from the committed plan's end. `stop`:

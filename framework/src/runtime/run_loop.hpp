@@ -131,6 +131,11 @@ class RunLoop {
   std::vector<std::uint8_t> held_, go_, available_;
   // The agents the window being planned holds in place: lagging or delayed.
   std::vector<std::uint8_t> plan_held_;
+  // Cells a lagging agent still has to pass (its committed steps not yet
+  // executed, before the cell its plan ends on) and the agent: the window
+  // holds a stand-in there, so the others do not plan into them.
+  std::vector<std::pair<CellId, std::int32_t>> reserved_;
+  std::vector<std::uint8_t> taken_;  // per cell, scratch of mark_held
   std::vector<DelayEvent> delay_events_;
   // Floor events: the file's (sorted by step) and how far they are applied;
   // broken-down agents and until when (INT64_MAX: for good).

@@ -89,7 +89,9 @@ struct RunnerOptions {
   // A window holds in place (Query::held) the agents that cannot follow it:
   // those still executing earlier windows (with hold_laggards) and those
   // with a delay running when it is planned. The others plan around them
-  // instead of through their cells, so nobody waits on their stale plans.
+  // instead of through their cells, so nobody waits on their stale plans;
+  // with hold_laggards, the cells a lagging agent has still to pass are
+  // reserved for it too (stand-in held agents in the window's query).
   // false: they are planned (to wait, with hold_laggards) like the others.
   bool plan_around_held = true;
   // After a delay, the next window commits one step (replans at once).
