@@ -56,7 +56,17 @@ Query RunLoop::window_query(const std::vector<std::int32_t>& active, const Grid&
     }
     q.goals.push_back(g);
     q.waited.push_back(escape_until_[i] >= 0 ? 0 : waited_[i]);  // a detour yields
+    q.held.push_back(plan_held_[i]);
   }
+  for (const auto& [cell, owner] : reserved_) {  // stand-ins, dropped after the window
+    if (broken_[std::size_t(owner)] || !grid.free(cell)) continue;
+    q.agents.push_back(agents_[std::size_t(owner)]);
+    q.starts.push_back(cell);
+    q.goals.push_back(grid.free(goal_[std::size_t(owner)]) ? goal_[std::size_t(owner)] : cell);
+    q.waited.push_back(0);
+    q.held.push_back(1);
+  }
+  if (!q.any_held()) q.held.clear();
   return q;
 }
 
@@ -67,7 +77,8 @@ int RunLoop::cut(const DiscretePlan& raw, int commit, const std::vector<std::int
   for (int k = 1; k < commit; ++k)
     for (std::size_t j = 0; j < active.size(); ++j) {
       const std::size_t i = std::size_t(active[j]);
-      if (raw.configs[k][j] != goal_[i] || !board_.has_task(std::int32_t(i)) || lagging(i)) continue;
+      if (raw.configs[k][j] != goal_[i] || !board_.has_task(std::int32_t(i)) || lagging(i) || plan_held_[i])
+        continue;
       if (options_.replan_early == ReplanEarly::Goal) return k;
       if (waiting) return k;  // Assign: agent i may finish and take a waiting task
     }
@@ -94,6 +105,10 @@ PipelineResult RunLoop::plan_window(int length, const Deadline& deadline) {
   } else {
     sub = pipeline_.run_window(grid, window_query(active, grid, length), length, deadline,
                                [&](const DiscretePlan& raw) { return cut(raw, length, active); });
+  }
+  if (sub.status.ok() && sub.trajectories.size() > active.size()) {  // drop the stand-ins
+    for (Configuration& c : sub.raw.configs) c.resize(active.size());
+    sub.trajectories.resize(active.size());
   }
   if (all || !sub.status.ok()) return sub;
   // Back to every agent: the broken-down ones stand still.
@@ -158,17 +173,48 @@ bool RunLoop::time_to_plan(std::int64_t steps) const {
   return *hi == plan_time_ && plan_time_ - *lo <= options_.max_lag;
 }
 
+// An agent still executing earlier windows (hold_laggards) or held by a delay
+// at wall step `step` cannot follow the window as planned: with
+// plan_around_held the window holds it in place (Query::held) and the others
+// plan around it; without, it is planned to wait (its goal is its cell) but
+// may be pushed. A lagging agent runs those waits at once when it gets there;
+// the cells it still has to pass before then are reserved (reserved_), so
+// nobody is planned into a cell it has not left yet.
+void RunLoop::mark_held(std::int64_t step) {
+  plan_held_.assign(n_, 0);
+  reserved_.clear();
+  for (std::size_t i = 0; i < n_; ++i) {
+    const bool lags = options_.hold_laggards && lagging(i);
+    if (options_.plan_around_held && (lags || delayed_until_[i] > step))
+      plan_held_[i] = 1;
+    else if (lags || broken_[i])
+      goal_[i] = pos_[i];
+  }
+  if (!options_.plan_around_held || !options_.hold_laggards) return;
+  taken_.resize(grid_.size(), 0);
+  for (std::size_t i = 0; i < n_; ++i) taken_[pos_[i]] = 1;
+  for (std::size_t i = 0; i < n_; ++i) {
+    if (!lagging(i)) continue;
+    auto reserve = [&](CellId c) {
+      if (taken_[c]) return;
+      taken_[c] = 1;
+      reserved_.push_back({c, std::int32_t(i)});
+    };
+    reserve(cell_[i]);
+    for (const PlannedStep& p : queue_[i]) reserve(p.cell);
+  }
+  for (std::size_t i = 0; i < n_; ++i) taken_[pos_[i]] = 0;
+  for (const auto& [c, owner] : reserved_) taken_[c] = 0;
+}
+
 // Plans and commits the next window from the committed plan's end. `stop`:
 // the deadline passed while planning (status says so).
-Status RunLoop::plan(std::int64_t steps, const Deadline& deadline, bool& stop) {
+Status RunLoop::plan(std::int64_t step, std::int64_t steps, const Deadline& deadline, bool& stop) {
   const double cpu0 = cpu_now_ms();
   if (need_assign_)
     if (Status st = assign(plan_time_); !st.ok()) return st;
   set_goals(plan_time_);
-  // An agent still executing earlier windows is planned to wait where its
-  // committed plan ends; it runs those waits at once when it gets there.
-  for (std::size_t i = 0; i < n_; ++i)
-    if ((options_.hold_laggards && lagging(i)) || broken_[i]) goal_[i] = pos_[i];
+  mark_held(step);
   const int every = delayed_since_plan_ && options_.replan_after_delay ? 1 : options_.replan_every;
   delayed_since_plan_ = false;
   const int length = int(std::min<std::int64_t>(every, steps - plan_time_));
@@ -198,7 +244,7 @@ Status RunLoop::run(std::int64_t steps, const Deadline& deadline) {
     if (time_to_plan(steps)) {
       if (Status st = emit_window(step); !st.ok()) return st;
       bool stop = false;
-      if (Status st = plan(steps, deadline, stop); !st.ok()) {
+      if (Status st = plan(step, steps, deadline, stop); !st.ok()) {
         if (!stop) return st;
         status = stopped(st.code, step);
         break;
