@@ -6,6 +6,13 @@ add_library(taut_test_support STATIC ${_common})
 target_include_directories(taut_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(taut_test_support PUBLIC taut GTest::gtest)
 
+# LeakSanitizer: fontconfig (cairo's text in PNG pictures) keeps its caches for
+# the life of the process by design; tests/lsan.supp names it and nothing else.
+set(TAUT_TEST_ENVIRONMENT "")
+if(TAUT_SANITIZE)
+  set(TAUT_TEST_ENVIRONMENT ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+endif()
+
 # taut_add_test(<name> SOURCES <src>... [LIBRARIES <lib>...])
 # One executable per test file; every TEST is its own CTest test. Tests run
 # from the source root so that paths like maps/... and configs/... resolve.
@@ -23,7 +30,7 @@ function(taut_add_test name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   add_dependencies(${name} taut_all_plugins taut_mock_plugins)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${TAUT_TEST_ENVIRONMENT})
 endfunction()
 
 # Mock plugins (real shared objects) for the registry and pipeline tests.

@@ -36,7 +36,14 @@ class InputFileCli : public ::testing::Test {
 
   // `taut <args>`: 60 s at most, 3 GiB of address space.
   static CliRun taut(const std::string& args) {
-    return taut::test_support::run_command("ulimit -v 3145728; timeout 60 " + std::string(TAUT_CLI) + " " + args);
+    // AddressSanitizer's shadow memory needs far more address space than the
+    // cap: a sanitized build runs without it.
+#if defined(__SANITIZE_ADDRESS__)
+    const std::string cap;
+#else
+    const std::string cap = "ulimit -v 3145728; ";
+#endif
+    return taut::test_support::run_command(cap + "timeout 60 " + std::string(TAUT_CLI) + " " + args);
   }
   void expect_refused(const std::string& args, int code, const std::string& path) {
     const CliRun r = taut(args + " --out " + tmp("out.json"));

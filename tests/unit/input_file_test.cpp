@@ -75,7 +75,17 @@ void expect_refused(const Reader& r, const std::string& path) {
 // A reader that read a device until memory ran out would fail here rather
 // than take the machine: the address space is capped (each test runs in its
 // own process).
+// AddressSanitizer reserves terabytes of address space for its shadow
+// memory, so a sanitized build runs these tests without the cap (the plain
+// build keeps it).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
 void cap_address_space() {
+  if (kSanitized) return;
   const rlim_t cap = rlim_t{3} << 30;
   struct rlimit lim {cap, cap};
   ASSERT_EQ(::setrlimit(RLIMIT_AS, &lim), 0);
