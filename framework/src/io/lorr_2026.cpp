@@ -72,16 +72,20 @@ class Fields {
   std::size_t from_;
 };
 
+template <std::size_t N>
+bool known_key(const char* const (&known)[N], const std::string& key) {
+  return std::find_if(std::begin(known), std::end(known), [&](const char* k) { return key == k; }) !=
+         std::end(known);
+}
+
 LorrDelayConfig read_delay_config(const nlohmann::json& d, const std::string& text, const std::string& path) {
   const std::size_t from = text.find("\"delayConfig\"");
   const Fields f(d, text, path, from == std::string::npos ? 0 : from);
   if (!d.is_object()) f.fail("delayConfig", "field \"delayConfig\" must be an object");
   static const char* const known[] = {"seed",    "minDelay",      "maxDelay",       "eventModel",
                                       "pDelay",  "durationModel", "gaussMeanRatio", "gaussStdRatio"};
-  for (const auto& [key, value] : d.items())
-    if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return key == k; }) ==
-        std::end(known))
-      f.fail(key, "delayConfig: unknown field \"" + key + "\"");
+  for (const auto& item : d.items())
+    if (!known_key(known, item.key())) f.fail(item.key(), "delayConfig: unknown field \"" + item.key() + "\"");
   for (const char* key : {"minDelay", "maxDelay", "eventModel", "pDelay"})
     if (!f.has(key)) f.fail("delayConfig", std::string("delayConfig: missing field \"") + key + "\"");
   LorrDelayConfig c;
@@ -112,9 +116,8 @@ void read_lorr_2026_fields(const nlohmann::json& j, const std::string& text, con
   const Fields f(j, text, path, 0);
   static const char* const known[] = {"mapFile",     "agentFile", "taskFile",     "teamSize",  "numTasksReveal",
                                       "delayConfig", "agentSize", "agentCounter", "version"};
-  for (const auto& [key, value] : j.items())
-    if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return key == k; }) ==
-        std::end(known))
+  for (const auto& item : j.items())
+    if (const std::string& key = item.key(); !known_key(known, key))
       p.notes.push_back(path + ":" + std::to_string(line_of(text, key)) + ": unknown field \"" + key +
                         "\" ignored (taut reads the 2024 and 2026 formats)");
   if (f.has("version")) {
