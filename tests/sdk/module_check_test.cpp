@@ -13,6 +13,7 @@
 
 #include "common/cli_run.hpp"
 #include "common/io_helpers.hpp"
+#include "common/mock_modules.hpp"
 #include "taut/runtime/module_check.hpp"
 
 namespace taut {
@@ -109,14 +110,8 @@ TEST(PluginsCheck, NotAPluginOrMissingFileIsRefused) {
   EXPECT_NE(r.output.find("cannot be loaded"), std::string::npos) << r.output;
 }
 
-std::string hostile(const std::string& name) {
-  return std::string(TAUT_MOCK_PLUGIN_DIR) + "/hostile/taut_hostile_" + name + ".so";
-}
-
-std::string copy_into(const test_support::TempDir& dir, const std::string& from, const std::string& name) {
-  std::filesystem::copy_file(from, dir.file(name), std::filesystem::copy_options::overwrite_existing);
-  return dir.file(name);
-}
+const auto& hostile = taut::test_support::hostile_module;
+using taut::test_support::copy_into;
 
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;

@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 
+#include "common/fifo_writer.hpp"
 #include "common/io_helpers.hpp"
 #include "taut/io/lorr.hpp"
 #include "taut/io/movingai.hpp"
@@ -106,22 +107,8 @@ TEST(InputFile, EveryReaderRefusesASymlinkToADevice) {
 
 TEST(InputFile, EveryReaderRefusesAFifoWithoutWaitingForAWriter) {
   TempDir dir("taut_input_fifo");
-  const std::string fifo = dir.file("tasks.fifo");
-  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  // A reader that opened the FIFO would wait for a writer: this one opens it
-  // (and closes it at once, giving end of file) so that such a reader fails
-  // the checks below instead of hanging the test.
-  std::atomic<bool> done{false};
-  std::thread writer([&] {
-    while (!done) {
-      const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
-      if (fd >= 0) ::close(fd);
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-  });
-  for (const Reader& r : readers()) expect_refused(r, fifo);
-  done = true;
-  writer.join();
+  const test_support::FifoWriter fifo(dir.file("tasks.fifo"));
+  for (const Reader& r : readers()) expect_refused(r, fifo.path());
 }
 
 TEST(InputFile, TheCheckAloneRefusesWithoutOpening) {

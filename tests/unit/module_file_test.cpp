@@ -8,29 +8,16 @@
 #include <fstream>
 
 #include "common/io_helpers.hpp"
+#include "common/mock_modules.hpp"
 #include "taut/plugin/configuration_generator.hpp"
 #include "taut/runtime/registry.hpp"
 
 namespace {
 
-std::string mock(const std::string& name) {
-  return std::string(TAUT_MOCK_PLUGIN_DIR) + "/taut_" + name + ".so";
-}
-
-std::string hostile(const std::string& name) {
-  return std::string(TAUT_MOCK_PLUGIN_DIR) + "/hostile/taut_hostile_" + name + ".so";
-}
-
-std::string copy_into(const taut::test_support::TempDir& dir, const std::string& from, const std::string& name) {
-  std::filesystem::copy_file(from, dir.file(name), std::filesystem::copy_options::overwrite_existing);
-  return dir.file(name);
-}
-
-std::string reason_for(const taut::Registry& r, const std::string& file_part) {
-  for (const auto& b : r.broken())
-    if (b.file.find(file_part) != std::string::npos) return b.reason;
-  return "";
-}
+const auto& mock = taut::test_support::mock_module;
+const auto& hostile = taut::test_support::hostile_module;
+using taut::test_support::copy_into;
+using taut::test_support::reason_for;
 
 // Every size at which a cut module used to fault inside dlopen (SIGBUS) or be
 // misread: each is refused with the reason, and the registry goes on.

@@ -10,35 +10,21 @@
 #include <sstream>
 
 #include "common/io_helpers.hpp"
+#include "common/mock_modules.hpp"
 #include "taut/plugin/configuration_generator.hpp"
 #include "taut/plugin/descriptor.hpp"
 
 namespace {
 
-std::string mock(const std::string& name) {
-  return std::string(TAUT_MOCK_PLUGIN_DIR) + "/taut_" + name + ".so";
-}
-
-std::string hostile(const std::string& name) {
-  return std::string(TAUT_MOCK_PLUGIN_DIR) + "/hostile/taut_hostile_" + name + ".so";
-}
-
-// A copy of `from` in `dir`, named `name`.
-std::string copy_into(const taut::test_support::TempDir& dir, const std::string& from, const std::string& name) {
-  std::filesystem::copy_file(from, dir.file(name), std::filesystem::copy_options::overwrite_existing);
-  return dir.file(name);
-}
+const auto& mock = taut::test_support::mock_module;
+const auto& hostile = taut::test_support::hostile_module;
+using taut::test_support::copy_into;
+using taut::test_support::reason_for;
 
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
-}
-
-std::string reason_for(const taut::Registry& r, const std::string& file_part) {
-  for (const auto& b : r.broken())
-    if (b.file.find(file_part) != std::string::npos) return b.reason;
-  return "";
 }
 
 TEST(Registry, LoadsAGoodPluginAndCreatesInstances) {

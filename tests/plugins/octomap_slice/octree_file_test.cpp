@@ -11,6 +11,7 @@
 #include <octomap/ColorOcTree.h>
 #include <octomap/OcTreeStamped.h>
 
+#include "common/fifo_writer.hpp"
 #include "octree_file.hpp"
 #include "octree_slicer.hpp"
 #include "synthetic_room.hpp"
@@ -73,21 +74,8 @@ TEST(OctomapSliceFile, MissingFile) { expect_refused("maps/no-such-map.bt", "no 
 TEST(OctomapSliceFile, DevicesAndFifosAreRefusedWithoutReading) {
   expect_refused("/dev/null", "not a regular file (a character device)");
   TempDir dir;
-  const std::string fifo = dir.file("room.bt");
-  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  // A loader that opened the FIFO would wait for a writer: this one comes
-  // and goes (end of file), so such a loader fails the check, not hangs.
-  std::atomic<bool> done{false};
-  std::thread writer([&] {
-    while (!done) {
-      const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
-      if (fd >= 0) ::close(fd);
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-  });
-  expect_refused(fifo, "not a regular file (a FIFO)");
-  done = true;
-  writer.join();
+  const test_support::FifoWriter fifo(dir.file("room.bt"));
+  expect_refused(fifo.path(), "not a regular file (a FIFO)");
 }
 
 TEST(OctomapSliceFile, TextFileIsNotAnOctomap) {
