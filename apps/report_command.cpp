@@ -110,6 +110,13 @@ std::vector<std::string> draw_plots(const std::string& medians, const std::strin
       return {};
     case 4: throw Error(Code::InputError, "report: " + r.error);
     default:
+      // A user's TAUT_PYTHON that is no python3 (or fails before the script
+      // runs) is the user's setting, not a bug of the script.
+      if (env && *env) {
+        std::cerr << "taut: report: TAUT_PYTHON=" << python << " could not run " << script << " (exit " << r.code
+                  << (r.error.empty() ? "" : ": " + r.error) << "), no plots drawn\n";
+        return {};
+      }
       throw Error(Code::InternalError, "report: " + script + " failed (exit " + std::to_string(r.code) + ")" +
                                            (r.error.empty() ? "" : ": " + r.error));
   }

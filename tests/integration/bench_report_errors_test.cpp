@@ -175,6 +175,24 @@ TEST(ReportErrors, MissingMatplotlibIsAWarningThatSaysSo) {
   EXPECT_TRUE(fs::exists(dir.file("rep/README.md")));
 }
 
+TEST(ReportErrors, ATautPythonThatIsNoPythonIsAWarningNotAnInternalError) {
+  TempDir dir("taut_report_errors");
+  const std::string csv = dir.write("r.csv", kHeader + row("raw", 1, "12", 900));
+  for (const std::string program : {"/bin/false", "/bin/true"}) {
+    fs::remove_all(dir.path() / "rep");
+    const CliRun r = taut::test_support::run_command("TAUT_PYTHON=" + program + " " + TAUT_CLI + " report " + csv +
+                                                     " --out " + dir.file("rep"));
+    if (program == std::string("/bin/false")) {
+      EXPECT_EQ(r.code, 0) << r.output;
+      EXPECT_TRUE(contains(r.output, "TAUT_PYTHON=/bin/false could not run")) << r.output;
+    } else {
+      EXPECT_EQ(r.code, 0) << r.output;  // runs, writes nothing: tables only
+    }
+    EXPECT_TRUE(fs::exists(dir.file("rep/README.md"))) << program;
+    EXPECT_TRUE(fs::exists(dir.file("rep/medians.csv"))) << program;
+  }
+}
+
 // The cell under `column` in the "| M | 20 |" row of the table after `title`.
 std::string cell_of(const std::string& md, const std::string& title, const std::string& column) {
   const std::size_t at = md.find("## " + title);
