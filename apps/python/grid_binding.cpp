@@ -71,7 +71,10 @@ py::tuple load_scenario(const std::string& path, std::optional<int> agents) {
 }  // namespace
 
 void bind_grid(py::module_& m) {
-  py::class_<Grid, std::shared_ptr<Grid>>(m, "Grid", "An occupancy grid: cell (x, y) is column x, row y.")
+  // dynamic_attr: load_map's grids carry `path`, the map as given, which
+  // plans record (as taut plan records --map).
+  py::class_<Grid, std::shared_ptr<Grid>>(m, "Grid", py::dynamic_attr(),
+                                          "An occupancy grid: cell (x, y) is column x, row y.")
       .def(py::init(&grid_from_array), py::arg("occupied"),
            "From a 2-D bool array: rows = y, columns = x, True = blocked.")
       .def_property_readonly("width", &Grid::width)
@@ -91,7 +94,9 @@ void bind_grid(py::module_& m) {
         return "<taut.Grid " + std::to_string(g.width()) + "x" + std::to_string(g.height()) + " '" + g.name + "'>";
       });
   m.def("load_map", [](const std::string& path, const std::string& unknown) {
-        return std::make_shared<Grid>(read_map(path, unknown_of(unknown)));
+        py::object grid = py::cast(std::make_shared<Grid>(read_map(path, unknown_of(unknown))));
+        grid.attr("path") = path;
+        return grid;
       }, py::arg("path"), py::arg("unknown") = "blocked",
       "A MovingAI .map or a ROS map_server .yaml; unknown: how a ROS map's unknown cells count.");
   m.def("load_scenario", &load_scenario, py::arg("path"), py::arg("agents") = py::none(),

@@ -11,6 +11,7 @@ PYBIND11_MODULE(_taut, m) {
   taut::python::register_errors(m);
   taut::python::bind_grid(m);
   taut::python::bind_plan(m);
+  taut::python::bind_runner(m);
 #ifdef TAUT_PYTHON_CONTRACTS
   taut::python::bind_contract(m);
 #endif

@@ -48,7 +48,8 @@ std::vector<CellId> cells_of(const Grid& grid, const py::array& a, const char* w
 PyPlan plan(std::shared_ptr<Grid> grid, const py::array& starts, const py::array& goals,
             const std::string& config, bool is_path, const std::string& source, std::optional<double> radius,
             std::optional<double> time_limit, std::uint64_t seed, const std::vector<std::string>& plugin_dirs,
-            const py::object& resolver, const py::object& resolver_params, const std::string& with_resolver) {
+            const py::object& resolver, const py::object& resolver_params, const std::string& with_resolver,
+            const std::string& map_path) {
   const IntArray s = IntArray::ensure(starts);
   const std::size_t n = s && s.ndim() == 2 ? static_cast<std::size_t>(s.shape(0)) : 0;
   Query q;
@@ -79,7 +80,7 @@ PyPlan plan(std::shared_ptr<Grid> grid, const py::array& starts, const py::array
     const PipelineResult res = pipeline.run(*grid, q, deadline);
     out.status = res.status;
     out.raw = res.raw;
-    out.file = cli::to_plan_file(*grid, "", q, res);  // the map as loaded: grid->name
+    out.file = cli::to_plan_file(*grid, map_path, q, res);  // "": grid->name
   });
   // No solution and an invalid plan are answers (Plan.solved is False);
   // everything else is an error.
@@ -221,7 +222,7 @@ void bind_plan(py::module_& m) {
       });
   m.def("_plan", &plan, py::arg("grid"), py::arg("starts"), py::arg("goals"), py::arg("config"), py::arg("is_path"),
         py::arg("source"), py::arg("radius"), py::arg("time_limit"), py::arg("seed"), py::arg("plugin_dirs"),
-        py::arg("resolver"), py::arg("resolver_params"), py::arg("with_resolver"));
+        py::arg("resolver"), py::arg("resolver_params"), py::arg("with_resolver"), py::arg("map_path"));
   m.def("load_plan", [](const std::string& path) {
         PyPlan p;
         p.file = read_plan_file(path);

@@ -24,10 +24,11 @@ from ._taut import (Cancelled, ConfigError, Error, Grid, InputError, InternalErr
                     __version__, load_map, load_plan, load_scenario, validate)
 from . import _taut
 from . import testing
+from .runner import Runner
 
 __all__ = ["Error", "InputError", "ConfigError", "PluginError", "UsageError", "TimeLimit", "Cancelled",
            "OutOfMemory", "NoSolution", "InvalidPlan", "InternalError", "Grid", "Plan", "Validation",
-           "load_map", "load_scenario", "load_plan", "plan", "validate", "configs", "plugin_dir",
+           "load_map", "load_scenario", "load_plan", "plan", "validate", "Runner", "configs", "plugin_dir",
            "data_dir"]
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
@@ -168,4 +169,4 @@ def plan(grid, starts, goals, config="default", radius=None, time_limit=None, se
     return _taut._plan(grid, starts, goals, text, is_path, source,
                        None if radius is None else float(radius),
                        None if time_limit is None else float(time_limit), seed, dirs,
-                       resolver, params, with_resolver)
+                       resolver, params, with_resolver, getattr(grid, "path", ""))
