@@ -163,6 +163,28 @@ PyValidation validate_plan(const PyPlan& p, const std::shared_ptr<Grid>& given, 
   return v;
 }
 
+// Trajectories checked as they are, for resolvers written in Python.
+PyValidation validate_trajectories(const Grid& g, const py::sequence& trajectories, const py::array& radii) {
+  std::vector<Trajectory> ts;
+  for (std::size_t i = 0; i < trajectories.size(); ++i) {
+    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(trajectories[i]);
+    if (!a || a.ndim() != 2 || a.shape(1) != 3)
+      raise(Code::InputError, "validate: trajectory " + std::to_string(i) + " is not a (k, 3) array of t, x, y");
+    Trajectory t;
+    const auto v = a.unchecked<2>();
+    for (py::ssize_t k = 0; k < a.shape(0); ++k) t.waypoints.push_back({v(k, 0), v(k, 1), v(k, 2)});
+    ts.push_back(std::move(t));
+  }
+  const auto r = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(radii);
+  if (!r || r.ndim() != 1 || static_cast<std::size_t>(r.shape(0)) != ts.size())
+    raise(Code::InputError, "validate: radius must be a number or one per trajectory");
+  std::vector<double> rs(r.data(), r.data() + r.shape(0));
+  PyValidation v;
+  py::gil_scoped_release no_gil;
+  v.report = validate(g, ts, rs);
+  return v;
+}
+
 }  // namespace
 
 void bind_plan(py::module_& m) {
@@ -228,7 +250,8 @@ void bind_plan(py::module_& m) {
         p.file = read_plan_file(path);
         return p;
       }, py::arg("path"), "a taut-plan JSON file (raw is empty: the file holds no grid plan)");
-  m.def("validate", &validate_plan, py::arg("plan"), py::arg("grid") = nullptr, py::arg("radius") = py::none(),
+  m.def("_validate_trajectories", &validate_trajectories, py::arg("grid"), py::arg("trajectories"), py::arg("radii"));
+  m.def("_validate", &validate_plan, py::arg("plan"), py::arg("grid") = nullptr, py::arg("radius") = py::none(),
         "the exact continuous-time disk check; grid defaults to the plan's");
 }
 

@@ -56,7 +56,7 @@ def test_plan_equals_the_cli_for_the_same_seed(tmp_path, berlin, berlin_plan):
         assert a["stats"][k] == b["stats"][k]
     # the same map record: size and the grid's hash
     assert a["map_hash"].startswith("fnv1a64:")
-    for k in ("width", "height", "map_hash"):
+    for k in ("width", "height", "map_hash", "map"):  # the map as given, as the CLI records --map
         assert a[k] == b[k]
 
 

@@ -21,7 +21,7 @@ import numpy as np
 from . import _paths
 from ._taut import (Cancelled, ConfigError, Error, Grid, InputError, InternalError, InvalidPlan,
                     NoSolution, OutOfMemory, Plan, PluginError, TimeLimit, UsageError, Validation,
-                    __version__, load_map, load_plan, load_scenario, validate)
+                    __version__, load_map, load_plan, load_scenario)
 from . import _taut
 from . import testing
 from .runner import Runner
@@ -137,6 +137,23 @@ def _with_resolver(text, is_path):
     pipeline["stages"] = stages + ["python_resolver"]
     d["python_resolver"] = {"type": "python_resolver"}
     return _toml(d)
+
+
+def validate(plan, grid=None, radius=None):
+    """The exact continuous-time disk check (taut validate) -> taut.Validation (ok, collisions,
+    obstacle_hits). plan: a taut.Plan (grid defaults to the plan's; radius overrides its agents'),
+    or a list of (k, 3) arrays of t, x, y (grid needed; radius a number or one per trajectory),
+    as a resolver written in Python checks its work."""
+    if isinstance(plan, Plan):
+        return _taut._validate(plan, grid, radius)
+    if grid is None or radius is None:
+        raise UsageError("validate: trajectories need grid= and radius=")
+    plan = list(plan)
+    try:
+        radii = np.broadcast_to(np.asarray(radius, dtype=float), (len(plan),))
+    except ValueError:
+        raise InputError("validate: radius must be a number or one per trajectory") from None
+    return _taut._validate_trajectories(grid, plan, radii)
 
 
 def plan(grid, starts, goals, config="default", radius=None, time_limit=None, seed=0, plugin_path=(),
