@@ -37,6 +37,7 @@ namespace {
 struct PlanOptions {
   std::string map, scen, config, out;
   std::string format = "json";
+  std::string units = "cells";  // of the written paths: "cells" or "m" (the map frame's metres)
   std::string unknown;  // a ROS map's unknown cells: "blocked" or "free" ("" = the graph stage's say)
   std::vector<std::string> plugin_paths;
   int agents = 0;
@@ -124,6 +125,8 @@ int run_plan(const PlanOptions& o) {
     return report_error(static_cast<int>(Code::UsageError), "plan: --out - (standard output) is for --format mapf-vis");
   if (o.random < 0)
     return report_error(static_cast<int>(Code::UsageError), "plan: --random needs N > 0");
+  if (o.units == "m" && o.format == "mapf-vis")
+    return report_error(static_cast<int>(Code::UsageError), "plan: --units m is for the JSON plan file (mapf-vis is cells)");
   refuse_path_clashes("plan", {{"--out", o.out}}, {{"--map", o.map}, {"--scen", o.scen}, {"--config", o.config}});
   Registry registry;
   add_plugin_paths(registry, o.plugin_paths);
@@ -162,9 +165,9 @@ int run_plan(const PlanOptions& o) {
   if (interrupted() && r.status.ok()) r.status = Status::error(Code::Cancelled, "cancelled");
   r.stats["peak_memory_mb"] = peak_memory_mb();
   if (plan_usable && !o.out.empty() && o.format == "mapf-vis") render::write_mapf_vis_file(grid, r.raw, o.out);
-  else if (plan_usable && !o.out.empty()) write_plan_file(to_plan_file(grid, o.map, q, r), o.out);
+  else if (plan_usable && !o.out.empty()) write_plan_file(to_plan_file(grid, o.map, q, r, o.units == "m"), o.out);
   if (o.keep_invalid && r.status.code == Code::InvalidPlan && !o.out.empty() && !interrupted())
-    write_invalid_plan(to_plan_file(grid, o.map, q, r), r.validation, o.out);
+    write_invalid_plan(to_plan_file(grid, o.map, q, r, o.units == "m"), r.validation, o.out);
   // With the plan on standard output (--out -), the summary goes to standard error.
   if (plan_usable && !o.quiet) (o.out == "-" ? std::cerr : std::cout) << summary(q, r) << '\n';
   if (!r.status.ok()) return report_error(static_cast<int>(r.status.code), failure_message(o, r));
@@ -190,6 +193,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--time-limit", o->time_limit,
                   "seconds for the whole run; overrides the pipeline's time_limit (default: its)");
   cmd->add_option("--out", o->out, "write the plan file (JSON) here; with --format mapf-vis, - is standard output");
+  cmd->add_option("--units", o->units,
+                  "paths in plan coordinates (cells, default) or metres in the map frame (m: a ROS map's resolution and origin)")
+      ->check(CLI::IsMember({"cells", "m"}));
   cmd->add_option("--format", o->format, "json (default) or mapf-vis: the raw grid plan as t:(x,y),... lines")
       ->check(CLI::IsMember({"json", "mapf-vis"}));
   add_plugin_path_option(cmd, o->plugin_paths);

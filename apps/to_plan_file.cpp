@@ -2,8 +2,20 @@
 
 namespace taut::cli {
 
-PlanFile to_plan_file(const Grid& grid, const std::string& map, const Query& q, const PipelineResult& r) {
+PlanFrame plan_frame(const Grid& grid, bool metres) {
+  PlanFrame f;
+  f.resolution = grid.frame.resolution;
+  f.origin_x = grid.frame.origin_x;
+  f.origin_y = grid.frame.origin_y;
+  f.recorded = metres || f.resolution != 1.0 || f.origin_x != 0.0 || f.origin_y != 0.0;
+  f.metres = metres;
+  return f;
+}
+
+PlanFile to_plan_file(const Grid& grid, const std::string& map, const Query& q, const PipelineResult& r,
+                      bool metres) {
   PlanFile f;
+  f.frame = plan_frame(grid, metres);
   f.map = map.empty() ? grid.name : map;
   f.width = grid.width();
   f.height = grid.height();

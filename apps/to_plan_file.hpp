@@ -11,7 +11,12 @@
 namespace taut::cli {
 
 // `map` is the --map path as given (empty under a graph stage: the grid's
-// name is recorded).
-PlanFile to_plan_file(const Grid& grid, const std::string& map, const Query& q, const PipelineResult& r);
+// name is recorded). The grid's world frame is recorded when it has one (a
+// resolution other than 1 or an origin other than (0, 0)); `metres`: the
+// paths are written in metres in that frame (taut plan --units m).
+PlanFile to_plan_file(const Grid& grid, const std::string& map, const Query& q, const PipelineResult& r,
+                      bool metres = false);
+// The grid's world frame as a plan records it.
+PlanFrame plan_frame(const Grid& grid, bool metres);
 
 }  // namespace taut::cli

@@ -2,6 +2,7 @@ configure_file(include/taut/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/t
 
 file(GLOB_RECURSE TAUT_FRAMEWORK_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/plugin/*.cpp
      src/runtime/*.cpp src/io/*.cpp)
+find_package(PNG REQUIRED)
 add_library(taut SHARED ${TAUT_FRAMEWORK_SOURCES})
 add_library(taut::taut ALIAS taut)
 target_include_directories(taut PUBLIC
@@ -15,7 +16,8 @@ target_compile_features(taut PUBLIC cxx_std_20)
 # for the export macro). Private: what only the framework's sources use.
 target_link_libraries(taut
   PUBLIC Eigen3::Eigen spdlog::spdlog Boost::headers
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads
+          PNG::PNG)  # ROS maps' PNG images (libpng-dev, which libcairo2-dev depends on)
 # The registry's default plugin folder, relative to the running executable.
 target_compile_definitions(taut PRIVATE BOOST_DLL_USE_STD_FS
   TAUT_PLUGIN_RELATIVE_DIR="${TAUT_PLUGIN_RELATIVE_DIR}")

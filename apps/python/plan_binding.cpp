@@ -210,8 +210,23 @@ void bind_plan(py::module_& m) {
       .def_property_readonly("grid", [](const PyPlan& p) { return p.grid; })
       .def("lower_bound", &lower_bound, py::arg("grid") = nullptr,
            "the any-angle lower bound on the sum of lengths (cells)")
-      .def("save", [](const PyPlan& p, const std::string& path) { write_plan_file(p.file, path); }, py::arg("path"),
-           "writes the taut-plan JSON file taut plan writes")
+      .def("save", [](const PyPlan& p, const std::string& path, const std::string& units) {
+        if (units != "cells" && units != "m") raise(Code::UsageError, "save: units must be \"cells\" or \"m\", got \"" + units + "\"");
+        PlanFile f = p.file;
+        if (units == "m") f.frame.recorded = f.frame.metres = true;
+        else f.frame.metres = false;
+        write_plan_file(f, path);
+      }, py::arg("path"), py::arg("units") = "cells",
+           "writes the taut-plan JSON file taut plan writes; units=\"m\": paths in metres in the map frame (--units m)")
+      .def_property_readonly("frame", [](const PyPlan& p) -> py::object {
+        if (!p.file.frame.recorded) return py::none();
+        py::dict d;
+        d["resolution"] = p.file.frame.resolution;
+        d["origin"] = py::make_tuple(p.file.frame.origin_x, p.file.frame.origin_y);
+        d["units"] = p.file.frame.metres ? "m" : "cells";
+        return d;
+      }, "the map's world frame the plan records (resolution, origin, the units the file was written in), or None")
+      .def_property_readonly("map", [](const PyPlan& p) { return p.file.map; }, "the map the plan records")
       .def("_repr_svg_", [](const PyPlan& p) -> py::object {
         if (!p.grid) return py::none();  // read from a file: no grid to draw on
         return py::str(plan_svg(p, *p.grid));

@@ -12,6 +12,7 @@
 #include "py_plan.hpp"
 #include "stepped_run.hpp"
 #include "taut/io/plan_file.hpp"
+#include "to_plan_file.hpp"
 
 namespace py = pybind11;
 
@@ -101,6 +102,7 @@ PyPlan executed(SteppedRun& run, const std::string& map) {
   p.file.width = g.width();
   p.file.height = g.height();
   p.file.map_hash = map_hash(g);
+  p.file.frame = cli::plan_frame(g, false);
   p.file.agents = run.agents();
   for (const CellId c : run.starts()) p.file.starts.push_back(g.cell(c));
   p.file.trajectories = run.executed();

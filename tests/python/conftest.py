@@ -1,6 +1,8 @@
 """Shared fixtures: the repository root, the built command line, small maps written per test."""
 import os
+import struct
 import subprocess
+import zlib
 
 import numpy as np
 import pytest
@@ -24,12 +26,32 @@ def write_pgm(path, pixels, maxval=255):
         f.write(pixels.astype(np.uint8).tobytes())
 
 
-def write_ros_map(folder, pixels, mode="trinary", negate=0, origin=(-2.0, 1.5)):
-    write_pgm(os.path.join(folder, "m.pgm"), pixels)
+def write_png(path, pixels):
+    """A PNG of an (h, w) gray, (h, w, 2) gray+alpha, (h, w, 3) RGB or (h, w, 4) RGBA uint8 array."""
+    pixels = np.asarray(pixels, dtype=np.uint8)
+    if pixels.ndim == 2:
+        pixels = pixels[:, :, None]
+    h, w, c = pixels.shape
+    colour = {1: 0, 2: 4, 3: 2, 4: 6}[c]
+
+    def chunk(kind, data):
+        body = kind + data
+        return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF)
+
+    raw = b"".join(b"\x00" + pixels[y].tobytes() for y in range(h))
+    with open(path, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, colour, 0, 0, 0)) +
+                chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
+
+
+def write_ros_map(folder, pixels, mode="trinary", negate=0, origin=(-2.0, 1.5), resolution=0.1, image="m.pgm"):
+    """m.yaml and its image (PGM, or PNG when `image` ends in .png)."""
+    (write_png if image.endswith(".png") else write_pgm)(os.path.join(folder, image), pixels)
     path = os.path.join(folder, "m.yaml")
     with open(path, "w") as f:
-        f.write("image: m.pgm\nmode: %s\nresolution: 0.1\norigin: [%r, %r, 0.0]\nnegate: %d\n"
-                "occupied_thresh: 0.65\nfree_thresh: 0.196\n" % (mode, origin[0], origin[1], negate))
+        f.write("image: %s\nmode: %s\nresolution: %r\norigin: [%r, %r, 0.0]\nnegate: %d\n"
+                "occupied_thresh: 0.65\nfree_thresh: 0.196\n" % (image, mode, resolution, origin[0], origin[1],
+                                                                  negate))
     return path
 
 

@@ -72,3 +72,41 @@ def test_load_scenario_shapes():
     assert len(everything) >= 1000 and np.array_equal(everything[:25], starts)
     with pytest.raises(taut.InputError, match="agents asked for"):
         taut.load_scenario(BERLIN_SCEN, agents=10 ** 6)
+
+
+def test_load_ros_map_png_gray_rgb_and_alpha(tmp_path):
+    # occ = 1 - mean/255 (negate 0); occupied above 0.65, free below 0.196, unknown between.
+    gray = np.array([[0, 254, 205, 100, 254, 254], [254, 254, 254, 254, 0, 30]])
+    from_pgm = taut.load_map(write_ros_map(str(tmp_path), gray))
+    from_png = taut.load_map(write_ros_map(str(tmp_path), gray, image="m.png"))
+    assert from_png.blocked.tolist() == from_pgm.blocked.tolist()
+    assert from_png.unknown.tolist() == from_pgm.unknown.tolist()
+    # RGB: the channels' mean. (0, 255, 255) -> mean 170, occ 0.33: unknown; (255, 255, 180) -> 230: free;
+    # (60, 0, 0) -> 20: blocked.
+    rgb = np.array([[[0, 255, 255], [255, 255, 180], [60, 0, 0]]])
+    g = taut.load_map(write_ros_map(str(tmp_path), rgb, image="m.png"))
+    assert g.unknown.tolist() == [[True, False, False]] and g.blocked.tolist() == [[True, False, True]]
+    neg = taut.load_map(write_ros_map(str(tmp_path), rgb, image="m.png", negate=1))
+    assert neg.blocked.tolist() == [[True, True, False]]  # occ = mean/255: 0.67, 0.90, 0.08
+    # RGBA, trinary: alpha averaged in as a fourth channel. White at alpha 255 is free; white at
+    # alpha 0 has mean 191, occ 0.25: unknown; black at alpha 255 has mean 64, occ 0.75: blocked.
+    rgba = np.array([[[255, 255, 255, 255], [255, 255, 255, 0], [0, 0, 0, 255], [0, 0, 0, 0]]])
+    t = taut.load_map(write_ros_map(str(tmp_path), rgba, image="m.png"), unknown="free")
+    assert t.unknown.tolist() == [[False, True, False, False]] and t.blocked.tolist() == [[False, False, True, True]]
+    # Scale: a pixel that is not fully opaque is unknown, whatever its colour.
+    s = taut.load_map(write_ros_map(str(tmp_path), rgba, image="m.png", mode="scale"), unknown="free")
+    assert s.unknown.tolist() == [[False, True, False, True]] and s.blocked.tolist() == [[False, False, True, False]]
+    # Raw: the channels' mean (alpha left out) is the value; 100 blocked, above 100 unknown.
+    raw = np.array([[[100, 100, 100, 255], [30, 30, 30, 0], [200, 200, 200, 255]]])
+    r = taut.load_map(write_ros_map(str(tmp_path), raw, image="m.png", mode="raw"), unknown="free")
+    assert r.blocked.tolist() == [[True, False, False]] and r.unknown.tolist() == [[False, False, True]]
+    # Gray + alpha is read too.
+    ga = np.array([[[254, 255], [0, 255]]])
+    assert taut.load_map(write_ros_map(str(tmp_path), ga, image="m.png")).blocked.tolist() == [[False, True]]
+
+
+def test_a_broken_png_is_one_line_naming_the_image(tmp_path):
+    path = write_ros_map(str(tmp_path), np.zeros((2, 3)), image="m.png")
+    (tmp_path / "m.png").write_bytes((tmp_path / "m.png").read_bytes()[:40])
+    with pytest.raises(taut.InputError, match=r"m\.png:1: not a readable PNG image"):
+        taut.load_map(path)

@@ -120,6 +120,44 @@ TEST(PlanFile, RoundTripIsExact) {
   EXPECT_EQ(dir.listing(), std::vector<std::string>{"plan.json"});
 }
 
+// A map with a world frame (7 x 4, 0.05 m per cell, origin (-1.5, 2.25)):
+// the frame recorded; in metres, x grows from the origin by cells and y from
+// the bottom row up; read back in plan coordinates.
+TEST(PlanFile, FrameAndPathsInMetres) {
+  TempDir dir("taut_plan_frame");
+  PlanFile p = sample_plan();
+  p.frame = {true, 0.05, -1.5, 2.25, false};
+  const std::string cells = dir.file("cells.json"), metres = dir.file("m.json");
+  write_plan_file(p, cells);
+  p.frame.metres = true;
+  write_plan_file(p, metres);
+  const auto c = nlohmann::json::parse(slurp(cells)), m = nlohmann::json::parse(slurp(metres));
+  EXPECT_EQ(c["version"], 2);
+  EXPECT_EQ(m["version"], 3);
+  EXPECT_EQ(c["frame"], nlohmann::json::parse(R"({"resolution": 0.05, "origin": [-1.5, 2.25], "units": "cells"})"));
+  EXPECT_EQ(m["frame"]["units"], "m");
+  // Agent 0's last waypoint (5, 6, 0): column 6 of 7, the top row of 4.
+  const auto& last = m["agents"][0]["path"][3];
+  EXPECT_DOUBLE_EQ(last[0].get<double>(), 5.0);
+  EXPECT_NEAR(last[1].get<double>(), -1.5 + 6.5 * 0.05, 1e-12);
+  EXPECT_NEAR(last[2].get<double>(), 2.25 + 3.5 * 0.05, 1e-12);
+  EXPECT_EQ(m["agents"][1]["start"], c["agents"][1]["start"]);  // cells stay cells
+  const PlanFile back = read_plan_file(metres);
+  EXPECT_TRUE(back.frame.recorded && back.frame.metres);
+  EXPECT_EQ(back.frame.resolution, 0.05);
+  for (std::size_t i = 0; i < p.trajectories.size(); ++i)
+    for (std::size_t k = 0; k < p.trajectories[i].waypoints.size(); ++k) {
+      const Waypoint& a = p.trajectories[i].waypoints[k];
+      const Waypoint& b = back.trajectories[i].waypoints[k];
+      EXPECT_EQ(a.t, b.t);
+      EXPECT_NEAR(a.x, b.x, 1e-9);
+      EXPECT_NEAR(a.y, b.y, 1e-9);
+    }
+  EXPECT_EQ(back.trajectories[1].waypoints[0].x, 6.0);  // cell centres read back exactly
+  EXPECT_EQ(back.trajectories[1].waypoints[0].y, 3.0);
+  EXPECT_FALSE(read_plan_file(cells).frame.metres);
+}
+
 TEST(PlanFile, EmptyPlanAndNonFiniteStats) {
   TempDir dir("taut_plan_file");
   PlanFile p;
@@ -182,7 +220,7 @@ TEST(PlanFile, StructureErrorsNameFileAndPlace) {
   const Case cases[] = {
       {"\"agents\"", "\"robots\"", {"missing \"agents\""}},
       {"\"taut-plan\"", "\"other\"", {"format", "\"other\""}},
-      {"\"version\": 1", "\"version\": 3", {"version 3"}},
+      {"\"version\": 1", "\"version\": 4", {"version 4"}},
       {"[1, 0, 1]", "[1, 0]", {"agents[0].path[1]", "[t, x, y]"}},
       {"[1, 0, 1]", "[1, \"0\", 1]", {"agents[0].path[1]", "[t, x, y]"}},
       {"[2.5, 2, 1.25]", "[1, 2, 1.25]", {"agents[0].path[2]", "does not increase"}},

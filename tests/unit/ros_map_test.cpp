@@ -166,9 +166,9 @@ TEST(RosMap, BadInputIsOneLineNamingFileAndLine) {
   EXPECT_PRED2(contains, error_of("image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\n"
                                 "occupied_thresh: 0.2\nfree_thresh: 0.6\n", good),
                        "m.yaml:6: free_thresh must be below occupied_thresh");
-  EXPECT_PRED2(contains, error_of(yaml("m.png", "", 0)), "m.yaml:1: image 'm.png': png images are not read");
+  EXPECT_PRED2(contains, error_of(yaml("m.jpg", "", 0)), "m.yaml:1: image 'm.jpg': jpg images are not read");
   EXPECT_PRED2(contains, error_of(yaml("m.pgm", "", 0)), "m.yaml:1: image 'm.pgm': ");
-  EXPECT_PRED2(contains, error_of(yaml("m.pgm", "", 0), "\x89PNG\r\n"), "is a PNG; convert it to PGM");
+  EXPECT_PRED2(contains, error_of(yaml("m.pgm", "", 0), "\x89PNG\r\n"), "m.pgm:1: not a readable PNG image");
   EXPECT_PRED2(contains, error_of(yaml("m.pgm", "", 0), good.substr(0, good.size() - 1)),
                        "m.pgm:5: the raster is truncated: 5x3 pixels need 15 bytes, the file has 14");
   EXPECT_PRED2(contains, error_of(yaml("m.pgm", "", 0), "P6\n5 3\n255\n"), "m.pgm:1: not a PGM image");

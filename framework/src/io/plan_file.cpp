@@ -29,8 +29,11 @@ using io_detail::Reader;
 
 constexpr const char* kFormat = "taut-plan";
 // Version 2: a stat of a plugin type that backs two or more instances of the
-// pipeline is written as "<instance id>.<key>". Version 1 files read as before.
-constexpr int kVersion = 2;
+// pipeline is written as "<instance id>.<key>". Version 3: paths in metres
+// ("frame": {"units": "m"}), written only then, so that older readers refuse
+// such a file rather than read metres as cells. Versions 1 and 2 read as before.
+constexpr int kVersion = 3;
+constexpr int kCellsVersion = 2;
 constexpr int kOldestVersion = 1;
 constexpr std::size_t kMaxDepth = 32;     // a plan file nests 5 levels
 
@@ -61,6 +64,23 @@ void append_cell(std::string& out, Cell c) {
   out += ']';
 }
 
+// Plan coordinates to the map frame's metres and back.
+double metres_x(const PlanFile& p, double x) { return p.frame.origin_x + (x + 0.5) * p.frame.resolution; }
+double metres_y(const PlanFile& p, double y) { return p.frame.origin_y + (p.height - 0.5 - y) * p.frame.resolution; }
+
+double snap(double v) {
+  const double r = std::round(v);
+  return std::abs(v - r) < 1e-9 ? r : v;
+}
+
+void paths_from_metres(PlanFile& p) {
+  for (Trajectory& t : p.trajectories)
+    for (Waypoint& w : t.waypoints) {
+      w.x = snap((w.x - p.frame.origin_x) / p.frame.resolution - 0.5);
+      w.y = snap(p.height - 0.5 - (w.y - p.frame.origin_y) / p.frame.resolution);
+    }
+}
+
 void append_agent(std::string& out, const PlanFile& plan, std::size_t i) {
   out += "{\"id\":";
   append_number(out, plan.agents[i].id);
@@ -77,9 +97,9 @@ void append_agent(std::string& out, const PlanFile& plan, std::size_t i) {
       out += k ? ",[" : "[";
       append_number(out, w[k].t);
       out += ',';
-      append_number(out, w[k].x);
+      append_number(out, plan.frame.metres ? metres_x(plan, w[k].x) : w[k].x);
       out += ',';
-      append_number(out, w[k].y);
+      append_number(out, plan.frame.metres ? metres_y(plan, w[k].y) : w[k].y);
       out += ']';
     }
   }
@@ -175,6 +195,23 @@ void read_agent(const Reader& r, const Json& a, std::size_t i, std::vector<Traje
 }
 
 
+void read_frame(const Reader& r, const Json& f, PlanFrame& frame) {
+  if (!f.is_object()) r.fail("frame", "expected an object");
+  frame.recorded = true;
+  frame.resolution = r.number(r.member(f, "resolution", "frame"), "frame.resolution");
+  if (!(frame.resolution > 0.0 && std::isfinite(frame.resolution)))
+    r.fail("frame.resolution", "must be a positive number (metres per cell)");
+  const Json& o = r.member(f, "origin", "frame");
+  if (!o.is_array() || o.size() != 2 || !o[0].is_number() || !o[1].is_number())
+    r.fail("frame.origin", "expected [x, y], got " + quote(o));
+  frame.origin_x = r.number(o[0], "frame.origin[0]");
+  frame.origin_y = r.number(o[1], "frame.origin[1]");
+  if (!std::isfinite(frame.origin_x) || !std::isfinite(frame.origin_y)) r.fail("frame.origin", "expected finite numbers");
+  const Json& u = r.member(f, "units", "frame");
+  if (u != "cells" && u != "m") r.fail("frame.units", "expected \"cells\" or \"m\", got " + quote(u));
+  frame.metres = u == "m";
+}
+
 }  // namespace
 
 namespace io_detail {
@@ -234,11 +271,20 @@ std::string plan_to_json(const PlanFile& plan) {
                                          std::to_string(plan.trajectories.size()) + " trajectories");
   std::string out = "{\n  \"format\": \"";
   out += kFormat;
-  out += "\",\n  \"version\": " + std::to_string(kVersion);
+  out += "\",\n  \"version\": " + std::to_string(plan.frame.metres ? kVersion : kCellsVersion);
   out += ",\n  \"map\": " + dump(OrderedJson(plan.map));
   out += ",\n  \"width\": " + std::to_string(plan.width);
   out += ",\n  \"height\": " + std::to_string(plan.height);
   if (!plan.map_hash.empty()) out += ",\n  \"map_hash\": " + dump(OrderedJson(plan.map_hash));
+  if (plan.frame.recorded || plan.frame.metres) {
+    out += ",\n  \"frame\": {\"resolution\": ";
+    append_number(out, plan.frame.resolution);
+    out += ", \"origin\": [";
+    append_number(out, plan.frame.origin_x);
+    out += ", ";
+    append_number(out, plan.frame.origin_y);
+    out += plan.frame.metres ? "], \"units\": \"m\"}" : "], \"units\": \"cells\"}";
+  }
   out += ",\n  \"agents\": [";
   for (std::size_t i = 0; i < n; ++i) {
     out += i ? ",\n    " : "\n    ";
@@ -296,6 +342,10 @@ PlanFile read_plan_file(const std::string& path) {
       r.fail(agent_where(i) + ".id", "id " + std::to_string(plan.agents.back().id) + " appears twice");
   }
   if (auto it = j.find("stats"); it != j.end()) io_detail::read_plan_stats(r, *it, plan);
+  if (auto it = j.find("frame"); it != j.end()) read_frame(r, *it, plan.frame);
+  if (plan.frame.metres && version.get<int>() < kVersion)
+    r.fail("frame.units", "paths in metres need version " + std::to_string(kVersion));
+  if (plan.frame.metres) paths_from_metres(plan);
   return plan;
 }
 

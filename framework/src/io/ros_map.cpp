@@ -14,6 +14,7 @@
 
 #include "taut/core/status.hpp"
 #include "taut/io/memory_limit.hpp"
+#include "png_raster.hpp"
 #include "text_file.hpp"
 
 namespace taut {
@@ -194,6 +195,40 @@ class PgmReader {
   int line_ = 1;
 };
 
+// An image as map_server sees it: each pixel's shade in [0, 1] and whether
+// it is opaque (empty: all are).
+struct Raster {
+  int width = 0, height = 0;
+  std::vector<double> shade;
+  std::vector<std::uint8_t> opaque;
+};
+
+Raster pgm_shades(const Pgm& pgm) {
+  Raster r{pgm.width, pgm.height, {}, {}};
+  r.shade.reserve(pgm.pixels.size());
+  for (const std::uint16_t p : pgm.pixels) r.shade.push_back(static_cast<double>(p) / pgm.maxval);
+  return r;
+}
+
+// map_server's shade of a colour pixel: the mean of red, green and blue; in
+// trinary mode an image with alpha averages the alpha (opacity) in as a
+// fourth channel. Scale mode counts a pixel that is not fully opaque as
+// unknown (ros_occupancy's `opaque`).
+Raster png_shades(const io_detail::PngRaster& png, const RosMapInfo& info) {
+  Raster r{png.width, png.height, {}, {}};
+  const std::size_t n = static_cast<std::size_t>(png.width) * png.height;
+  const bool alpha_in = png.has_alpha && info.mode == RosMapMode::Trinary;
+  r.shade.resize(n);
+  if (png.has_alpha) r.opaque.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t* p = &png.rgba[4 * i];
+    const double sum = double(p[0]) + p[1] + p[2] + (alpha_in ? p[3] : 0);
+    r.shade[i] = sum / (alpha_in ? 4.0 : 3.0) / 255.0;
+    if (png.has_alpha) r.opaque[i] = p[3] == 255;
+  }
+  return r;
+}
+
 }  // namespace
 
 UnknownCells unknown_cells_from_string(const std::string& s, const std::string& what) {
@@ -235,14 +270,15 @@ RosMapInfo parse_ros_map_yaml(const std::string& text, const std::string& source
   return info;
 }
 
-int ros_occupancy(double shade, const RosMapInfo& info) {
+int ros_occupancy(double shade, const RosMapInfo& info, bool opaque) {
   const double occ = info.negate ? shade : 1.0 - shade;
   switch (info.mode) {
     case RosMapMode::Trinary:
       if (info.occupied_thresh < occ) return 100;
       if (occ < info.free_thresh) return 0;
       return -1;
-    case RosMapMode::Scale:  // a PGM pixel is always opaque
+    case RosMapMode::Scale:
+      if (!opaque) return -1;
       if (info.occupied_thresh < occ) return 100;
       if (occ < info.free_thresh) return 0;
       return static_cast<int>(
@@ -264,25 +300,24 @@ Grid read_ros_map(const std::string& yaml_path, UnknownCells unknown) {
   const std::string image_path = image.string();
   std::string ext = image.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp")
+  if (ext == ".jpg" || ext == ".jpeg" || ext == ".bmp")
     throw input_error(yaml_path, image_line, "image '" + info.image + "': " + ext.substr(1) +
-                                                 " images are not read; convert it to PGM (P5 or P2)");
+                                                 " images are not read; convert it to PGM or PNG");
   std::string data;
   try {
     data = io_detail::read_text_file(image_path);
   } catch (const Error& e) {
     throw input_error(yaml_path, image_line, "image '" + info.image + "': " + e.what());
   }
-  if (data.rfind("\x89PNG", 0) == 0)
-    throw input_error(yaml_path, image_line, "image '" + info.image + "' is a PNG; convert it to PGM (P5 or P2)");
-  const Pgm pgm = PgmReader(data, image_path).read();
+  const bool png = data.rfind("\x89PNG", 0) == 0;
+  const Raster raster = png ? png_shades(io_detail::read_png(data, image_path), info) : pgm_shades(PgmReader(data, image_path).read());
 
-  Grid grid(pgm.width, pgm.height);
+  Grid grid(raster.width, raster.height);
   const bool unknown_blocked = unknown == UnknownCells::Blocked;
-  for (int y = 0; y < pgm.height; ++y) {
-    for (int x = 0; x < pgm.width; ++x) {
-      const double shade = static_cast<double>(pgm.pixels[static_cast<std::size_t>(y) * pgm.width + x]) / pgm.maxval;
-      const int value = ros_occupancy(shade, info);
+  for (int y = 0; y < raster.height; ++y) {
+    for (int x = 0; x < raster.width; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * raster.width + x;
+      const int value = ros_occupancy(raster.shade[i], info, raster.opaque.empty() || raster.opaque[i]);
       if (value == -1) {
         grid.set_unknown(x, y, true);
         grid.set_blocked(x, y, unknown_blocked);

@@ -9,6 +9,16 @@
 // Coordinates are plan coordinates (cell centres at integers). Later versions
 // add fields and never rename these.
 //
+// "frame" (after "map_hash"), for maps with a world frame (ROS map_server
+// maps, OctoMap slices) and for plans written in metres:
+//   "frame": {"resolution": metres per cell, "origin": [x, y], "units": "cells" | "m"}
+// resolution and origin as in the map's YAML (origin: the outer corner of the
+// bottom-left cell). With "units": "m" (version 3) each path's x, y are
+// metres in the map frame, x = origin_x + (px + 1/2) * resolution and
+// y = origin_y + (height - 1/2 - py) * resolution for plan coordinates
+// (px, py); start and goal stay cells. Readers return plan coordinates
+// (values within 1e-9 of a cell centre's coordinate read as it).
+//
 // "map" is the map as the planner was given it (a path, as typed); readers
 // look for it beside the plan file first, then as given. "map_hash" (absent
 // in older files) is map_hash() of the grid the plan was made on, so a
@@ -25,11 +35,20 @@
 
 namespace taut {
 
+// Where the map sits in the world, and the units of the written paths.
+struct PlanFrame {
+  bool recorded = false;  // false: no "frame" member (a map without a world frame)
+  double resolution = 1.0;
+  double origin_x = 0.0, origin_y = 0.0;
+  bool metres = false;    // paths written in metres
+};
+
 struct PlanFile {
   std::string map;
   int width = 0;
   int height = 0;
   std::string map_hash;                     // empty: not recorded (older files)
+  PlanFrame frame;
   std::vector<Agent> agents;
   std::vector<Cell> starts;
   std::vector<Cell> goals;

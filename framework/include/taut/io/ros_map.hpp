@@ -12,9 +12,15 @@
 // unknown (blocked or free as `unknown` says; the grid marks it unknown), any
 // other value is free. Image row 0 is the grid's row 0 (the top).
 //
+// PNG images (gray, gray+alpha, palette, RGB, RGBA; read with libpng) are
+// classified as map_server classifies them: the shade is the mean of red,
+// green and blue, and in trinary mode an image with alpha averages the alpha
+// (255 = opaque) in as a fourth channel; in scale mode a pixel that is not
+// fully opaque is unknown; raw mode uses the mean of red, green and blue.
+//
 // The grid's WorldFrame takes `resolution` and `origin` (x, y); an origin
-// with a non-zero yaw is refused (taut's frame has no rotation). PNG images
-// are refused with a message (no PNG reader is linked). Errors throw
+// with a non-zero yaw is refused (taut's frame has no rotation). JPEG and BMP
+// images are refused with a message. Errors throw
 // taut::Error(Code::InputError) with "file:line: message".
 #include <cstdint>
 #include <string>
@@ -42,8 +48,9 @@ struct RosMapInfo {
 
 TAUT_API RosMapInfo parse_ros_map_yaml(const std::string& text, const std::string& source);
 
-// map_server's occupancy value (-1, or 0..100) of a pixel of shade in [0, 1].
-TAUT_API int ros_occupancy(double shade, const RosMapInfo& info);
+// map_server's occupancy value (-1, or 0..100) of a pixel of shade in [0, 1];
+// `opaque`: its alpha is full (scale mode counts other pixels unknown).
+TAUT_API int ros_occupancy(double shade, const RosMapInfo& info, bool opaque = true);
 
 TAUT_API Grid read_ros_map(const std::string& yaml_path, UnknownCells unknown = UnknownCells::Blocked);
 
