@@ -11,7 +11,7 @@
 #include "errors.hpp"
 #include "interruptible.hpp"
 #include "py_plan.hpp"
-#include "python_resolver.hpp"
+#include "python_stage.hpp"
 #include "svg.hpp"
 #include "taut/core/any_angle_bound.hpp"
 #include "taut/core/validator.hpp"
@@ -48,8 +48,8 @@ std::vector<CellId> cells_of(const Grid& grid, const py::array& a, const char* w
 PyPlan plan(std::shared_ptr<Grid> grid, const py::array& starts, const py::array& goals,
             const std::string& config, bool is_path, const std::string& source, std::optional<double> radius,
             std::optional<double> time_limit, std::uint64_t seed, const std::vector<std::string>& plugin_dirs,
-            const py::object& resolver, const py::object& resolver_params, const std::string& with_resolver,
-            const std::string& map_path) {
+            const py::object& resolver, const py::object& resolver_params, const py::object& smoother,
+            const py::object& smoother_params, const std::string& with_python, const std::string& map_path) {
   const IntArray s = IntArray::ensure(starts);
   const std::size_t n = s && s.ndim() == 2 ? static_cast<std::size_t>(s.shape(0)) : 0;
   Query q;
@@ -63,14 +63,13 @@ PyPlan plan(std::shared_ptr<Grid> grid, const py::array& starts, const py::array
     for (const std::string& d : plugin_dirs) registry.add_search_path(d);
     Pipeline pipeline = is_path ? Pipeline::from_file(config, registry)
                                 : Pipeline::from_string(config, source, registry);
-    // With a Python resolver: the config as given was checked above (its
-    // errors name its own lines); the pipeline run is the config with the
-    // resolver appended as its last stage.
-    std::optional<PythonResolverScope> scope;
-    if (!resolver.is_none()) {
-      scope.emplace(registry, resolver.ptr(), resolver_params.ptr());
-      pipeline = Pipeline::from_string(with_resolver, source, registry);
-    }
+    // With a Python resolver or smoother: the config as given was checked
+    // above (its errors name its own lines); the pipeline run is the config
+    // with the Python stages in it (`with_python`).
+    std::optional<PythonStageScope> resolver_scope, smoother_scope;
+    if (!resolver.is_none()) resolver_scope.emplace(registry, StageKind::Resolver, resolver.ptr(), resolver_params.ptr());
+    if (!smoother.is_none()) smoother_scope.emplace(registry, StageKind::Smoother, smoother.ptr(), smoother_params.ptr());
+    if (resolver_scope || smoother_scope) pipeline = Pipeline::from_string(with_python, source, registry);
     if (time_limit) pipeline.set_time_limit(*time_limit);
     const double r = radius.value_or(pipeline.settings().radius);
     if (!(r > 0.0 && r < 0.5)) throw Error(Code::UsageError, "plan: radius must be in (0, 0.5)");
@@ -259,7 +258,8 @@ void bind_plan(py::module_& m) {
       });
   m.def("_plan", &plan, py::arg("grid"), py::arg("starts"), py::arg("goals"), py::arg("config"), py::arg("is_path"),
         py::arg("source"), py::arg("radius"), py::arg("time_limit"), py::arg("seed"), py::arg("plugin_dirs"),
-        py::arg("resolver"), py::arg("resolver_params"), py::arg("with_resolver"), py::arg("map_path"));
+        py::arg("resolver"), py::arg("resolver_params"), py::arg("smoother"), py::arg("smoother_params"),
+        py::arg("with_python"), py::arg("map_path"));
   m.def("load_plan", [](const std::string& path) {
         PyPlan p;
         p.file = read_plan_file(path);

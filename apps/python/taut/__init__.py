@@ -118,9 +118,11 @@ def _config(config):
     return path, True, path
 
 
-def _with_resolver(text, is_path):
-    """The config's TOML with a last stage "python_resolver" ("" if the config does not parse: the
-    C++ side then reports the config's own error)."""
+def _with_python_stages(text, is_path, resolver, smoother):
+    """The config's TOML with the Python stages: a last stage "python_resolver" (resolver), the
+    stage "smoother" of type "python_smoother" in the place of the config's, or after its first
+    stage when it has none (smoother). "" if the config does not parse: the C++ side then reports
+    the config's own error."""
     try:
         if is_path:
             with open(text, "rb") as f:
@@ -134,8 +136,14 @@ def _with_resolver(text, is_path):
     stages = list(pipeline.get("stages", []))
     if not isinstance(stages, list):
         return ""
-    pipeline["stages"] = stages + ["python_resolver"]
-    d["python_resolver"] = {"type": "python_resolver"}
+    if smoother:
+        if "smoother" not in stages:
+            stages.insert(1 if stages else 0, "smoother")
+        d["smoother"] = {"type": "python_smoother"}
+    if resolver:
+        stages.append("python_resolver")
+        d["python_resolver"] = {"type": "python_resolver"}
+    pipeline["stages"] = stages
     return _toml(d)
 
 
@@ -157,7 +165,7 @@ def validate(plan, grid=None, radius=None):
 
 
 def plan(grid, starts, goals, config="default", radius=None, time_limit=None, seed=0, plugin_path=(),
-         resolver=None, resolver_params=None):
+         resolver=None, resolver_params=None, smoother=None, smoother_params=None):
     """Plans starts -> goals ((N, 2) arrays, or lists, of (x, y)) on grid through a pipeline.
 
     config: a bundled config's name ("default", "raw", "exact_smooth", ...), a TOML path, or a dict
@@ -173,7 +181,11 @@ def plan(grid, starts, goals, config="default", radius=None, time_limit=None, se
     problem has grid, starts, goals and radii; plan has raw ((T+1, N, 2)) and trajectories (list
     of (k, 3) arrays of t, x, y); deadline is the seconds left. resolve returns the repaired
     trajectories (a list of (k, 3) arrays) or None to keep them; taut's validator then checks the
-    plan as it checks any stage's, and a Python exception in it is a taut.PluginError."""
+    plan as it checks any stage's, and a Python exception in it is a taut.PluginError.
+
+    smoother: a smoother written in Python, in the place of the config's stage "smoother" (after
+    the generator when it has none): an object with smooth(problem, plan, deadline), the same
+    arguments and answer as resolve, and optionally configure(params) (smoother_params)."""
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise UsageError("plan: seed must be a non-negative integer")
     if isinstance(plugin_path, (str, os.PathLike)):
@@ -181,9 +193,11 @@ def plan(grid, starts, goals, config="default", radius=None, time_limit=None, se
     text, is_path, source = _config(config)
     starts, goals = np.asarray(starts), np.asarray(goals)
     dirs = [os.fspath(p) for p in plugin_path] + [plugin_dir()]
-    with_resolver = "" if resolver is None else _with_resolver(text, is_path)
+    with_python = ("" if resolver is None and smoother is None
+                   else _with_python_stages(text, is_path, resolver is not None, smoother is not None))
     params = {} if resolver_params is None else dict(resolver_params)
+    sparams = {} if smoother_params is None else dict(smoother_params)
     return _taut._plan(grid, starts, goals, text, is_path, source,
                        None if radius is None else float(radius),
                        None if time_limit is None else float(time_limit), seed, dirs,
-                       resolver, params, with_resolver, getattr(grid, "path", ""))
+                       resolver, params, smoother, sparams, with_python, getattr(grid, "path", ""))
