@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "errors.hpp"
 #include "svg.hpp"
+#include "taut/io/instance.hpp"
 #include "taut/io/map_file.hpp"
 #include "taut/io/movingai.hpp"
 
@@ -68,6 +69,23 @@ py::tuple load_scenario(const std::string& path, std::optional<int> agents) {
   return py::make_tuple(starts, goals);
 }
 
+py::array_t<std::int64_t> xy_of(const Grid& g, const std::vector<CellId>& cells) {
+  py::array_t<std::int64_t> a({static_cast<py::ssize_t>(cells.size()), py::ssize_t(2)});
+  auto v = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < cells.size(); ++i) v(i, 0) = g.x_of(cells[i]), v(i, 1) = g.y_of(cells[i]);
+  return a;
+}
+
+py::tuple random_pairs(const Grid& g, int agents, std::uint64_t seed) {
+  if (agents < 1) raise(Code::UsageError, "random_query: agents must be positive");
+  Query q;
+  {
+    py::gil_scoped_release no_gil;
+    q = random_query(g, agents, 0.35, seed);
+  }
+  return py::make_tuple(xy_of(g, q.starts), xy_of(g, q.goals));
+}
+
 }  // namespace
 
 void bind_grid(py::module_& m) {
@@ -99,6 +117,12 @@ void bind_grid(py::module_& m) {
         return grid;
       }, py::arg("path"), py::arg("unknown") = "blocked",
       "A MovingAI .map or a ROS map_server .yaml; unknown: how a ROS map's unknown cells count.");
+  m.def("random_query", &random_pairs, py::arg("grid"), py::arg("agents"), py::arg("seed") = 0,
+        "(starts, goals): N distinct starts and N distinct goals in the grid's largest connected component, "
+        "(N, 2) int64 arrays of (x, y), as taut plan --random N --seed S draws them.");
+  m.def("largest_component", [](const Grid& g) { return xy_of(g, largest_component(g)); }, py::arg("grid"),
+        "the cells of the largest 8-connected component (no corner cutting), (M, 2) int64 of (x, y): where "
+        "every agent can go (random agents and tasks are drawn from it).");
   m.def("load_scenario", &load_scenario, py::arg("path"), py::arg("agents") = py::none(),
         "(starts, goals): (N, 2) int64 arrays of (x, y), the scenario's first N entries.");
 }

@@ -110,3 +110,23 @@ def test_a_broken_png_is_one_line_naming_the_image(tmp_path):
     (tmp_path / "m.png").write_bytes((tmp_path / "m.png").read_bytes()[:40])
     with pytest.raises(taut.InputError, match=r"m\.png:1: not a readable PNG image"):
         taut.load_map(path)
+
+
+def test_random_query_draws_what_the_cli_draws(tmp_path):
+    import json
+    from conftest import taut_cli
+    grid = taut.load_map(BERLIN)
+    starts, goals = taut.random_query(grid, agents=30, seed=5)
+    assert starts.shape == goals.shape == (30, 2) and starts.dtype == goals.dtype == np.int64
+    out = tmp_path / "p.json"
+    r = taut_cli("plan", "--map", BERLIN, "--random", "30", "--seed", "5", "--config", "raw", "-q", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    agents = json.loads(out.read_text())["agents"]
+    assert starts.tolist() == [a["start"] for a in agents] and goals.tolist() == [a["goal"] for a in agents]
+    comp = taut.largest_component(grid)
+    assert comp.shape[1] == 2 and comp.dtype == np.int64 and len(comp) < (~grid.blocked).sum()
+    inside = {tuple(c) for c in comp.tolist()}
+    assert all(tuple(c) in inside for c in starts.tolist() + goals.tolist())
+    assert not grid.blocked[comp[:, 1], comp[:, 0]].any()
+    with pytest.raises(taut.UsageError, match="agents must be positive"):
+        taut.random_query(grid, agents=0)

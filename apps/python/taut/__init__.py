@@ -21,14 +21,15 @@ import numpy as np
 from . import _paths
 from ._taut import (Cancelled, ConfigError, Error, Grid, InputError, InternalError, InvalidPlan,
                     NoSolution, OutOfMemory, Plan, PluginError, TimeLimit, UsageError, Validation,
-                    __version__, load_map, load_plan, load_scenario)
+                    __version__, largest_component, load_map, load_plan, load_scenario, random_query)
 from . import _taut
 from . import testing
 from .runner import Runner
 
 __all__ = ["Error", "InputError", "ConfigError", "PluginError", "UsageError", "TimeLimit", "Cancelled",
            "OutOfMemory", "NoSolution", "InvalidPlan", "InternalError", "Grid", "Plan", "Validation",
-           "load_map", "load_scenario", "load_plan", "plan", "validate", "Runner", "configs", "plugin_dir",
+           "load_map", "load_scenario", "load_plan", "plan", "validate", "Runner", "random_query",
+           "largest_component", "configs", "plugin_dir",
            "data_dir"]
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
