@@ -145,14 +145,18 @@ void SteppedRun::step(std::int64_t n) {
   if (finished_ || closing_)
     throw Error(Code::Cancelled, "the run was stopped after " + std::to_string(done_) + " steps");
   if (n == 0) return;
+  if (stepping_) throw Error(Code::UsageError, "step: another thread is stepping this run");
+  stepping_ = true;
   target_ = done_ + n;
   if (!started_) start();
   cv_.notify_all();
   // Done when the steps are executed (and, at the run's end, its last window written).
   cv_.wait(lock, [&] { return finished_ || (done_ >= target_ && done_ < total_); });
+  stepping_ = false;
   if (!mismatch_.empty()) throw Error(Code::InternalError, mismatch_);
-  if (finished_ && !status_.ok() && !(done_ == total_ && status_.code == Code::Cancelled))
-    throw Error(status_.code, status_.describe());
+  if (finished_ && status_.code == Code::Cancelled)  // close() from another thread
+    throw Error(Code::Cancelled, "the run was stopped after " + std::to_string(done_) + " steps");
+  if (finished_ && !status_.ok()) throw Error(status_.code, status_.describe());
 }
 
 void SteppedRun::close() {

@@ -104,7 +104,7 @@ class SteppedRun : RunObserver {
   std::condition_variable cv_;
   std::atomic<bool> cancel_{false};
   std::thread worker_;
-  bool started_ = false, finished_ = false, closing_ = false;
+  bool started_ = false, finished_ = false, closing_ = false, stepping_ = false;
   std::int64_t target_ = 0, done_ = 0;
   Status status_;
   RunStats run_stats_;  // the worker's

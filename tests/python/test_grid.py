@@ -58,6 +58,13 @@ def test_load_ros_map_modes_and_unknown(tmp_path):
     assert scale.blocked.tolist()[0] == [True, False, False, False, False, False]
     raw = taut.load_map(write_ros_map(str(tmp_path), px, mode="raw"))  # 100 blocked, > 100 unknown
     assert raw.blocked.tolist() == [[False, True, True, True, True, True], [True, True, True, True, False, False]]
+    # negate in the other modes: scale reads occ = shade (100 -> 0.39: between the thresholds, a free
+    # value); raw reads the pixel value itself, so negate changes nothing.
+    scale_neg = taut.load_map(write_ros_map(str(tmp_path), px, mode="scale", negate=1))
+    assert scale_neg.blocked.tolist()[0] == [False, True, True, False, True, True]
+    assert not scale_neg.unknown.any()
+    raw_neg = taut.load_map(write_ros_map(str(tmp_path), px, mode="raw", negate=1))
+    assert raw_neg.blocked.tolist() == raw.blocked.tolist() and raw_neg.unknown.tolist() == raw.unknown.tolist()
     with pytest.raises(taut.UsageError, match="unknown must be"):
         taut.load_map(write_ros_map(str(tmp_path), px), unknown="maybe")
 

@@ -199,3 +199,29 @@ def test_ctrl_c_during_a_step_raises_keyboard_interrupt():
         p.wait()
     assert out.startswith("interrupted; the run was stopped after"), err
     assert p.returncode == 0
+
+
+def test_one_thread_steps_a_run_at_a_time(hall):
+    path, occ = hall
+    runner = taut.Runner(taut.load_map(path), agents=STARTS, seed=0)
+    for t in random_tasks(occ, 4):
+        runner.add_task(t)
+        if runner.open_tasks == 500:
+            break
+    outcome = []
+
+    def long_step():
+        try:
+            runner.step(10_000_000)
+        except taut.Cancelled as e:
+            outcome.append(str(e))
+
+    th = threading.Thread(target=long_step)
+    th.start()
+    while runner.time == 0:
+        time.sleep(0.01)
+    with pytest.raises(taut.UsageError, match="another thread is stepping this run"):
+        runner.step()
+    runner.close()  # ends the long step at its next step boundary
+    th.join()
+    assert len(outcome) == 1 and outcome[0].startswith("the run was stopped after")
