@@ -1,4 +1,5 @@
 // ROS map_server maps: every mode, negate, P5 and P2, maxval other than 255,
+// PNG (gray, RGB, RGBA),
 // unknown cells, the world frame, and one-line errors. Images are 5 x 3.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -96,9 +97,76 @@ TEST(RosMap, OccupancyThresholdsAreStrict) {
   info.mode = RosMapMode::Scale;
   EXPECT_EQ(ros_occupancy(0.5, info), 50);
   EXPECT_EQ(ros_occupancy(0.25, info), 100);  // occ 0.75: rint(1.0 * 100)
+  EXPECT_EQ(ros_occupancy(1.0, info, false), -1);  // scale: a pixel not fully opaque is unknown
+  EXPECT_EQ(ros_occupancy(0.0, info, false), -1);
   info.mode = RosMapMode::Raw;
   EXPECT_EQ(ros_occupancy(100.0 / 255, info), 100);
   EXPECT_EQ(ros_occupancy(101.0 / 255, info), -1);
+  EXPECT_EQ(ros_occupancy(100.0 / 255, info, false), 100);  // alpha plays no part in raw and trinary
+  info.mode = RosMapMode::Trinary;
+  EXPECT_EQ(ros_occupancy(0.0, info, false), 100);
+}
+
+// A PNG of 8-bit pixels (`channels`: 1 gray, 3 RGB, 4 RGBA), its image data
+// in stored (uncompressed) deflate blocks: no compressor needed.
+std::uint32_t crc32(const std::string& s) {
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (unsigned char b : s) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+  }
+  return ~c;
+}
+
+std::string be32(std::uint32_t v) {
+  return {char(v >> 24), char(v >> 16 & 255), char(v >> 8 & 255), char(v & 255)};
+}
+
+std::string png(const std::vector<int>& px, int w, int h, int channels) {
+  std::string raw;
+  for (int y = 0; y < h; ++y) {
+    raw += '\0';  // filter: none
+    for (int i = 0; i < w * channels; ++i) raw += static_cast<char>(px[std::size_t(y * w * channels + i)]);
+  }
+  std::uint32_t a = 1, b = 0;  // Adler-32
+  for (unsigned char c : raw) a = (a + c) % 65521, b = (b + a) % 65521;
+  const auto n = static_cast<std::uint16_t>(raw.size());
+  std::string z = std::string("\x78\x01\x01", 3) + char(n & 255) + char(n >> 8) + char(~n & 255) + char((~n >> 8) & 255) +
+                  raw + be32(b << 16 | a);
+  const auto chunk = [](const std::string& kind, const std::string& data) {
+    return be32(std::uint32_t(data.size())) + kind + data + be32(crc32(kind + data));
+  };
+  const char colour = channels == 1 ? 0 : channels == 3 ? 2 : 6;
+  return std::string("\x89PNG\r\n\x1a\n", 8) +
+         chunk("IHDR", be32(std::uint32_t(w)) + be32(std::uint32_t(h)) + std::string{8, colour, 0, 0, 0}) +
+         chunk("IDAT", z) + chunk("IEND", "");
+}
+
+Grid load_png(const std::string& image, const std::string& mode, int negate = 0) {
+  TempDir dir("ros_map_png");
+  dir.write("m.png", image);
+  return read_ros_map(dir.write("m.yaml", yaml("m.png", mode, negate)), UnknownCells::Free);
+}
+
+// PNG pixels as map_server classifies them: the mean of red, green and
+// blue; trinary averages the alpha in, scale counts a transparent pixel
+// unknown, raw takes the mean as the value.
+TEST(RosMap, PngImagesAreClassifiedAsMapServerDoes) {
+  // A gray PNG gives the PGM's grid.
+  TempDir dir("ros_map_png_gray");
+  dir.write("m.png", png(kPixels, 5, 3, 1));
+  const Grid from_png = read_ros_map(dir.write("m.yaml", yaml("m.png", "", 0)));
+  EXPECT_EQ(picture(from_png), picture(load("", 0)));
+  EXPECT_EQ(from_png.frame.resolution, 0.05);
+  // RGB, 3 x 1: (0, 255, 255) mean 170, occ 0.33: unknown; (255, 255, 180) -> 230: free; (60, 0, 0) -> 20: blocked.
+  const std::vector<int> rgb = {0, 255, 255, 255, 255, 180, 60, 0, 0};
+  EXPECT_EQ(picture(load_png(png(rgb, 3, 1, 3), "")), "!.#\n");
+  EXPECT_EQ(picture(load_png(png(rgb, 3, 1, 3), "", 1)), "##.\n");  // occ = mean / 255
+  // RGBA, 4 x 1: white opaque, white transparent, black opaque, black transparent.
+  const std::vector<int> rgba = {255, 255, 255, 255, 255, 255, 255, 0, 0, 0, 0, 255, 0, 0, 0, 0};
+  EXPECT_EQ(picture(load_png(png(rgba, 4, 1, 4), "trinary")), ".!##\n");  // means 255, 191, 64, 0
+  EXPECT_EQ(picture(load_png(png(rgba, 4, 1, 4), "scale")), ".!#!\n");
+  EXPECT_EQ(picture(load_png(png(rgba, 4, 1, 4), "raw")), "!!..\n");  // means 255 (unknown) and 0 (free): no alpha
 }
 
 TEST(RosMap, WorldFrameComesFromOriginAndResolution) {
