@@ -3,6 +3,7 @@
 #include <string>
 #include <utility>
 
+#include "taut/io/instance.hpp"
 #include "taut/plugin/descriptor.hpp"
 #include "taut/runtime/registry.hpp"
 
@@ -77,6 +78,8 @@ SteppedRun::SteppedRun(LifelongConfig config, std::shared_ptr<Grid> grid, std::v
   config_.source = std::make_shared<QueuedTasks>(*this);
   config_.assigner = std::make_shared<RecordingAssigner>(config_.assigner, *this);
   runner_ = std::make_unique<Runner>(config_.pipeline, g, *config_.source, *config_.assigner, config_.runner);
+  component_ = connected_components(g, config_.runner.connectivity);
+  for (const CellId c : starts_) served_.insert(component_[std::size_t(c)]);
   positions_ = starts_;
   task_of_.assign(starts_.size(), -1);
   next_.assign(starts_.size(), 0);
@@ -97,6 +100,14 @@ std::int64_t SteppedRun::add_task(std::vector<CellId> errands) {
     if (!grid_->free(errands[k]))
       throw Error(Code::InputError, "add_task: errand " + std::to_string(k) + " " + at(*grid_, errands[k]) +
                                         " is on an obstacle");
+    // One robot visits every errand: all in one connected part of the map, one a robot stands in.
+    const int part = component_[std::size_t(errands[k])];
+    if (part != component_[std::size_t(errands[0])])
+      throw Error(Code::InputError, "add_task: errand " + std::to_string(k) + " " + at(*grid_, errands[k]) +
+                                        " cannot be reached from errand 0 " + at(*grid_, errands[0]));
+    if (!served_.count(part))
+      throw Error(Code::InputError, "add_task: errand " + std::to_string(k) + " " + at(*grid_, errands[k]) +
+                                        " cannot be reached by any robot");
   }
   std::lock_guard<std::mutex> lock(mu_);
   Task t;

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <thread>
 #include <vector>
 
@@ -52,7 +53,8 @@ class SteppedRun : RunObserver {
              std::uint64_t seed, std::int64_t steps, bool record);
   ~SteppedRun() override;
 
-  // Queues a task (errands: free cells; InputError otherwise). Any thread.
+  // Queues a task (errands: free cells in one connected part of the map
+  // that a robot stands in; InputError otherwise). Any thread.
   // Returns its id.
   std::int64_t add_task(std::vector<CellId> errands);
   // Runs n more steps (at most to the run's end) and returns once they are
@@ -115,6 +117,8 @@ class SteppedRun : RunObserver {
   // board as followed here (each agent's task and its next errand).
   std::vector<Task> queue_;
   std::vector<std::vector<CellId>> errands_;
+  std::vector<int> component_;   // connected part of the map per cell (the runner's connectivity)
+  std::set<int> served_;         // the parts some robot stands in
   std::vector<std::int64_t> task_of_;
   std::vector<std::size_t> next_;
   std::vector<RunEvent> events_, pending_;

@@ -136,6 +136,14 @@ def test_runner_errors_are_exceptions(hall, tmp_path):
     runner = taut.Runner(grid, agents=[(0, 0)], steps=10)
     with pytest.raises(taut.InputError, match=r"errand 1 \(6, 2\) is on an obstacle"):
         runner.add_task([(1, 1), (6, 2)])
+    walled = occ.copy()
+    walled[:, 10] = True  # two halves: robots in the left one only
+    split = taut.Runner(taut.Grid(walled), agents=[(0, 0), (2, 2)])
+    with pytest.raises(taut.InputError, match=r"errand 0 \(15, 3\) cannot be reached by any robot"):
+        split.add_task([(15, 3)])
+    with pytest.raises(taut.InputError, match=r"errand 1 \(15, 3\) cannot be reached from errand 0 \(1, 1\)"):
+        split.add_task([(1, 1), (15, 3)])
+    assert split.add_task([(1, 1), (3, 11)]) == 0
     with pytest.raises(taut.InputError, match="at least one errand"):
         runner.add_task(np.zeros((0, 2), dtype=int))
     with pytest.raises(taut.UsageError, match="11 more asked for"):

@@ -55,8 +55,9 @@ class Runner:
         self._map = getattr(grid, "path", "")
 
     def add_task(self, errands, task_id=None):
-        """Adds a task: its errands ((k, 2) of (x, y), visited in order; a single (x, y) is one).
-        task_id (any object) names it in the events; default: its number in add order."""
+        """Adds a task: its errands ((k, 2) of (x, y), visited in order; a single (x, y) is one),
+        free cells a robot can reach (taut.InputError otherwise). task_id (any object) names it in
+        the events; default: its number in add order."""
         rid = self._r.add_task(_errands(errands))
         self._ids.append(rid if task_id is None else task_id)
         return self._ids[-1]
