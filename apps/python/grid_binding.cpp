@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "errors.hpp"
 #include "svg.hpp"
+#include "taut/io/instance.hpp"
 #include "taut/io/map_file.hpp"
 #include "taut/io/movingai.hpp"
 
@@ -68,10 +69,30 @@ py::tuple load_scenario(const std::string& path, std::optional<int> agents) {
   return py::make_tuple(starts, goals);
 }
 
+py::array_t<std::int64_t> xy_of(const Grid& g, const std::vector<CellId>& cells) {
+  py::array_t<std::int64_t> a({static_cast<py::ssize_t>(cells.size()), py::ssize_t(2)});
+  auto v = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < cells.size(); ++i) v(i, 0) = g.x_of(cells[i]), v(i, 1) = g.y_of(cells[i]);
+  return a;
+}
+
+py::tuple random_pairs(const Grid& g, int agents, std::uint64_t seed) {
+  if (agents < 1) raise(Code::UsageError, "random_query: agents must be positive");
+  Query q;
+  {
+    py::gil_scoped_release no_gil;
+    q = random_query(g, agents, 0.35, seed);
+  }
+  return py::make_tuple(xy_of(g, q.starts), xy_of(g, q.goals));
+}
+
 }  // namespace
 
 void bind_grid(py::module_& m) {
-  py::class_<Grid, std::shared_ptr<Grid>>(m, "Grid", "An occupancy grid: cell (x, y) is column x, row y.")
+  // dynamic_attr: load_map's grids carry `path`, the map as given, which
+  // plans record (as taut plan records --map).
+  py::class_<Grid, std::shared_ptr<Grid>>(m, "Grid", py::dynamic_attr(),
+                                          "An occupancy grid: cell (x, y) is column x, row y.")
       .def(py::init(&grid_from_array), py::arg("occupied"),
            "From a 2-D bool array: rows = y, columns = x, True = blocked.")
       .def_property_readonly("width", &Grid::width)
@@ -91,9 +112,17 @@ void bind_grid(py::module_& m) {
         return "<taut.Grid " + std::to_string(g.width()) + "x" + std::to_string(g.height()) + " '" + g.name + "'>";
       });
   m.def("load_map", [](const std::string& path, const std::string& unknown) {
-        return std::make_shared<Grid>(read_map(path, unknown_of(unknown)));
+        py::object grid = py::cast(std::make_shared<Grid>(read_map(path, unknown_of(unknown))));
+        grid.attr("path") = path;
+        return grid;
       }, py::arg("path"), py::arg("unknown") = "blocked",
       "A MovingAI .map or a ROS map_server .yaml; unknown: how a ROS map's unknown cells count.");
+  m.def("random_query", &random_pairs, py::arg("grid"), py::arg("agents"), py::arg("seed") = 0,
+        "(starts, goals): N distinct starts and N distinct goals in the grid's largest connected component, "
+        "(N, 2) int64 arrays of (x, y), as taut plan --random N --seed S draws them.");
+  m.def("largest_component", [](const Grid& g) { return xy_of(g, largest_component(g)); }, py::arg("grid"),
+        "the cells of the largest 8-connected component (no corner cutting), (M, 2) int64 of (x, y): where "
+        "every agent can go (random agents and tasks are drawn from it).");
   m.def("load_scenario", &load_scenario, py::arg("path"), py::arg("agents") = py::none(),
         "(starts, goals): (N, 2) int64 arrays of (x, y), the scenario's first N entries.");
 }

@@ -11,7 +11,7 @@
 #include "errors.hpp"
 #include "interruptible.hpp"
 #include "py_plan.hpp"
-#include "python_resolver.hpp"
+#include "python_stage.hpp"
 #include "svg.hpp"
 #include "taut/core/any_angle_bound.hpp"
 #include "taut/core/validator.hpp"
@@ -48,7 +48,8 @@ std::vector<CellId> cells_of(const Grid& grid, const py::array& a, const char* w
 PyPlan plan(std::shared_ptr<Grid> grid, const py::array& starts, const py::array& goals,
             const std::string& config, bool is_path, const std::string& source, std::optional<double> radius,
             std::optional<double> time_limit, std::uint64_t seed, const std::vector<std::string>& plugin_dirs,
-            const py::object& resolver, const py::object& resolver_params, const std::string& with_resolver) {
+            const py::object& resolver, const py::object& resolver_params, const py::object& smoother,
+            const py::object& smoother_params, const std::string& with_python, const std::string& map_path) {
   const IntArray s = IntArray::ensure(starts);
   const std::size_t n = s && s.ndim() == 2 ? static_cast<std::size_t>(s.shape(0)) : 0;
   Query q;
@@ -62,14 +63,13 @@ PyPlan plan(std::shared_ptr<Grid> grid, const py::array& starts, const py::array
     for (const std::string& d : plugin_dirs) registry.add_search_path(d);
     Pipeline pipeline = is_path ? Pipeline::from_file(config, registry)
                                 : Pipeline::from_string(config, source, registry);
-    // With a Python resolver: the config as given was checked above (its
-    // errors name its own lines); the pipeline run is the config with the
-    // resolver appended as its last stage.
-    std::optional<PythonResolverScope> scope;
-    if (!resolver.is_none()) {
-      scope.emplace(registry, resolver.ptr(), resolver_params.ptr());
-      pipeline = Pipeline::from_string(with_resolver, source, registry);
-    }
+    // With a Python resolver or smoother: the config as given was checked
+    // above (its errors name its own lines); the pipeline run is the config
+    // with the Python stages in it (`with_python`).
+    std::optional<PythonStageScope> resolver_scope, smoother_scope;
+    if (!resolver.is_none()) resolver_scope.emplace(registry, StageKind::Resolver, resolver.ptr(), resolver_params.ptr());
+    if (!smoother.is_none()) smoother_scope.emplace(registry, StageKind::Smoother, smoother.ptr(), smoother_params.ptr());
+    if (resolver_scope || smoother_scope) pipeline = Pipeline::from_string(with_python, source, registry);
     if (time_limit) pipeline.set_time_limit(*time_limit);
     const double r = radius.value_or(pipeline.settings().radius);
     if (!(r > 0.0 && r < 0.5)) throw Error(Code::UsageError, "plan: radius must be in (0, 0.5)");
@@ -79,7 +79,7 @@ PyPlan plan(std::shared_ptr<Grid> grid, const py::array& starts, const py::array
     const PipelineResult res = pipeline.run(*grid, q, deadline);
     out.status = res.status;
     out.raw = res.raw;
-    out.file = cli::to_plan_file(*grid, "", q, res);  // the map as loaded: grid->name
+    out.file = cli::to_plan_file(*grid, map_path, q, res);  // "": grid->name
   });
   // No solution and an invalid plan are answers (Plan.solved is False);
   // everything else is an error.
@@ -162,6 +162,28 @@ PyValidation validate_plan(const PyPlan& p, const std::shared_ptr<Grid>& given, 
   return v;
 }
 
+// Trajectories checked as they are, for resolvers written in Python.
+PyValidation validate_trajectories(const Grid& g, const py::sequence& trajectories, const py::array& radii) {
+  std::vector<Trajectory> ts;
+  for (std::size_t i = 0; i < trajectories.size(); ++i) {
+    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(trajectories[i]);
+    if (!a || a.ndim() != 2 || a.shape(1) != 3)
+      raise(Code::InputError, "validate: trajectory " + std::to_string(i) + " is not a (k, 3) array of t, x, y");
+    Trajectory t;
+    const auto v = a.unchecked<2>();
+    for (py::ssize_t k = 0; k < a.shape(0); ++k) t.waypoints.push_back({v(k, 0), v(k, 1), v(k, 2)});
+    ts.push_back(std::move(t));
+  }
+  const auto r = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(radii);
+  if (!r || r.ndim() != 1 || static_cast<std::size_t>(r.shape(0)) != ts.size())
+    raise(Code::InputError, "validate: radius must be a number or one per trajectory");
+  std::vector<double> rs(r.data(), r.data() + r.shape(0));
+  PyValidation v;
+  py::gil_scoped_release no_gil;
+  v.report = validate(g, ts, rs);
+  return v;
+}
+
 }  // namespace
 
 void bind_plan(py::module_& m) {
@@ -187,8 +209,23 @@ void bind_plan(py::module_& m) {
       .def_property_readonly("grid", [](const PyPlan& p) { return p.grid; })
       .def("lower_bound", &lower_bound, py::arg("grid") = nullptr,
            "the any-angle lower bound on the sum of lengths (cells)")
-      .def("save", [](const PyPlan& p, const std::string& path) { write_plan_file(p.file, path); }, py::arg("path"),
-           "writes the taut-plan JSON file taut plan writes")
+      .def("save", [](const PyPlan& p, const std::string& path, const std::string& units) {
+        if (units != "cells" && units != "m") raise(Code::UsageError, "save: units must be \"cells\" or \"m\", got \"" + units + "\"");
+        PlanFile f = p.file;
+        if (units == "m") f.frame.recorded = f.frame.metres = true;
+        else f.frame.metres = false;
+        write_plan_file(f, path);
+      }, py::arg("path"), py::arg("units") = "cells",
+           "writes the taut-plan JSON file taut plan writes; units=\"m\": paths in metres in the map frame (--units m)")
+      .def_property_readonly("frame", [](const PyPlan& p) -> py::object {
+        if (!p.file.frame.recorded) return py::none();
+        py::dict d;
+        d["resolution"] = p.file.frame.resolution;
+        d["origin"] = py::make_tuple(p.file.frame.origin_x, p.file.frame.origin_y);
+        d["units"] = p.file.frame.metres ? "m" : "cells";
+        return d;
+      }, "the map's world frame the plan records (resolution, origin, the units the file was written in), or None")
+      .def_property_readonly("map", [](const PyPlan& p) { return p.file.map; }, "the map the plan records")
       .def("_repr_svg_", [](const PyPlan& p) -> py::object {
         if (!p.grid) return py::none();  // read from a file: no grid to draw on
         return py::str(plan_svg(p, *p.grid));
@@ -221,13 +258,15 @@ void bind_plan(py::module_& m) {
       });
   m.def("_plan", &plan, py::arg("grid"), py::arg("starts"), py::arg("goals"), py::arg("config"), py::arg("is_path"),
         py::arg("source"), py::arg("radius"), py::arg("time_limit"), py::arg("seed"), py::arg("plugin_dirs"),
-        py::arg("resolver"), py::arg("resolver_params"), py::arg("with_resolver"));
+        py::arg("resolver"), py::arg("resolver_params"), py::arg("smoother"), py::arg("smoother_params"),
+        py::arg("with_python"), py::arg("map_path"));
   m.def("load_plan", [](const std::string& path) {
         PyPlan p;
         p.file = read_plan_file(path);
         return p;
       }, py::arg("path"), "a taut-plan JSON file (raw is empty: the file holds no grid plan)");
-  m.def("validate", &validate_plan, py::arg("plan"), py::arg("grid") = nullptr, py::arg("radius") = py::none(),
+  m.def("_validate_trajectories", &validate_trajectories, py::arg("grid"), py::arg("trajectories"), py::arg("radii"));
+  m.def("_validate", &validate_plan, py::arg("plan"), py::arg("grid") = nullptr, py::arg("radius") = py::none(),
         "the exact continuous-time disk check; grid defaults to the plan's");
 }
 
