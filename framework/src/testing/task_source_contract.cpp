@@ -47,7 +47,7 @@ Status guarded(const char* what, F&& f) {
 // `finished` counts the tasks that ended since the previous call.
 SourceRun play(TaskSource& source, const Grid& grid, const TaskSourceSetup& setup) {
   SourceRun run;
-  run.status = guarded("start()", [&] { return source.start({&grid, setup.map_path, setup.agents, setup.seed, {}}); });
+  run.status = guarded("start()", [&] { return source.start({&grid, setup.map_path, setup.agents, setup.seed, {}, {}}); });
   if (!run.status.ok()) return run;
   std::deque<std::int64_t> waiting;  // service time of each open task not yet served
   std::vector<std::int64_t> serving;  // steps left of each task being served
