@@ -11,6 +11,8 @@
 #include <memory>
 #include <sstream>
 
+#include "bench_options.hpp"
+#include "bench_slurm.hpp"
 #include "child_process.hpp"
 #include "path_clash.hpp"
 #include "commands.hpp"
@@ -21,6 +23,7 @@
 #include "progress.hpp"
 #include "results_csv.hpp"
 #include "run_row.hpp"
+#include "slurm_environment.hpp"
 #include "sweep.hpp"
 #include "taut/core/status.hpp"
 
@@ -29,16 +32,6 @@ namespace taut::cli {
 namespace fs = std::filesystem;
 
 namespace {
-
-struct BenchOptions {
-  std::string sweep_file, map, out, shard, plans_dir, data;
-  std::vector<std::string> scens, configs, merge, plugin_paths;
-  std::vector<int> agents;
-  std::vector<std::uint64_t> seeds;
-  std::optional<int> jobs;
-  std::optional<double> time_limit, kill_after;
-  bool dry_run = false;
-};
 
 int usage(const std::string& message) { return report_error(static_cast<int>(Code::UsageError), "bench: " + message); }
 
@@ -66,7 +59,7 @@ std::string usage_problem(const BenchOptions& o) {
   std::error_code ec;
   if (!o.plans_dir.empty() && fs::exists(o.plans_dir, ec) && !fs::is_directory(o.plans_dir, ec))
     return "--plans " + o.plans_dir + ": not a folder";
-  return {};
+  return slurm_usage_problem(o);
 }
 
 // The folder for --plans, made if need be; Error(InputError) if it cannot be written.
@@ -160,14 +153,18 @@ int run_bench(const BenchOptions& o) {
   if (const std::string why = usage_problem(o); !why.empty()) return usage(why);
   if (!o.merge.empty()) return run_merge(o);
   const Sweep sweep = sweep_from(o);
-  const int jobs = sweep.jobs.value_or(1);
+  // Inside a Slurm allocation the task's CPUs are the default (over the sweep file's).
+  const std::optional<int> allocated = o.jobs ? std::nullopt : jobs_from_slurm_environment();
+  const int jobs = allocated.value_or(sweep.jobs.value_or(1));
   std::vector<Run> runs = sweep.runs();
-  if (!o.shard.empty()) runs = select_shard(runs, parse_shard(o.shard));
+  if (!o.shard.empty())
+    runs = select_shard(runs, o.shard == "auto" ? shard_from_slurm_environment() : parse_shard(o.shard));
   check_inputs(runs);
   std::vector<NamedPath> inputs{{"sweep file", o.sweep_file}};
   for (const Run& r : runs)
     inputs.insert(inputs.end(), {{"map", r.map_path}, {"scenario", r.scen_path}, {"config", r.config_path}});
   refuse_path_clashes("bench", {{"--out", o.out}}, inputs);
+  if (o.slurm) return run_slurm(o, sweep, runs, self_exe());
   if (o.dry_run) {
     for (const Run& r : runs) std::cout << r.key.describe() << '\n';
     return 0;
@@ -182,6 +179,8 @@ int run_bench(const BenchOptions& o) {
     std::cerr << "bench: " << runs.size() - todo.size() << " of " << runs.size() << " runs already in " << o.out
               << ", skipped\n";
 
+  if (allocated)
+    std::cerr << "bench: " << jobs << " run(s) at a time (SLURM_CPUS_PER_TASK; --jobs overrides)\n";
   const double limit = sweep.time_limit.value_or(60.0);
   const double kill_after = o.kill_after.value_or(2.0 * limit + 10.0);
   const std::string exe = self_exe();
@@ -265,16 +264,33 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--config", o->configs, "pipeline(s): a bundled name (default, raw, ...) or a .toml path")
       ->delimiter(',');
   cmd->add_option("--seeds", o->seeds, "seeds, e.g. 0,1,2 (default 0)")->delimiter(',')->check(non_negative_integer());
-  cmd->add_option("--jobs,-j", o->jobs, "runs at a time (default: the sweep file's, else 1)");
+  cmd->add_option("--jobs,-j", o->jobs,
+                  "runs at a time (default: SLURM_CPUS_PER_TASK inside a Slurm job, else the sweep file's, else 1)");
   cmd->add_option("--time-limit", o->time_limit, "seconds per run (default: each config's own)");
   cmd->add_option("--kill-after", o->kill_after,
                   "kill a run after this many seconds (default: 2 x time limit + 10; the row says timeout)");
   cmd->add_option("--out,-o", o->out, "results CSV: created, or resumed (its runs are skipped)");
-  cmd->add_option("--shard", o->shard, "K/N: only every N-th run starting at run K (0 <= K < N)");
+  cmd->add_option("--shard", o->shard,
+                  "K/N: only every N-th run starting at run K (0 <= K < N); auto: K/N of this Slurm array task");
   cmd->add_option("--plans", o->plans_dir, "keep every run's plan file in this folder");
   cmd->add_option("--merge", o->merge, "join results CSVs into --out, dropping duplicate runs")->expected(1, -1);
   add_plugin_path_option(cmd, o->plugin_paths, "extra plugin folder for every run (repeatable)");
   cmd->add_flag("--dry-run", o->dry_run, "list the runs (after --shard) and exit");
+  cmd->add_flag("--slurm", o->slurm,
+                "write OUT.shards/array.sbatch (a job array: task K runs --shard K/N into its own CSV) and "
+                "merge.sbatch (merges them into OUT after the array); print the sbatch commands. Given again, "
+                "only the unfinished tasks (their done rows are kept); all done: merges");
+  cmd->add_option("--array", o->array, "with --slurm: N array tasks (default: one per run, at most 100)");
+  cmd->add_option("--partition", o->partition, "with --slurm: the Slurm partition (default: the cluster's)");
+  cmd->add_option("--time", o->slurm_time,
+                  "with --slurm: HH:MM:SS or D-HH:MM:SS per array task (default: its runs' kill deadlines "
+                  "x 1.25 + 5 min)");
+  cmd->add_option("--mem", o->mem,
+                  "with --slurm: memory per run (500M, 4G); a task asks for --jobs x it x 1.1 + 256M and its runs "
+                  "get TAUT_MEMORY_LIMIT_MB (default: no --mem, the partition's)");
+  cmd->add_flag("--submit", o->submit,
+                "with --slurm: submit with sbatch (array, then merge with --dependency=afterany) and print the "
+                "two job ids; sbatch missing or failing exits 33");
   cmd->callback([o, &exit_code] { exit_code = run_bench(*o); });
 }
 

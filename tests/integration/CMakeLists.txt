@@ -85,3 +85,19 @@ taut_add_test(integration_outputs_cli_test SOURCES outputs_cli_test.cpp LIBRARIE
 add_dependencies(integration_outputs_cli_test taut_cli)
 taut_add_test(integration_bench_report_errors_test SOURCES bench_report_errors_test.cpp LIBRARIES taut_test_support)
 add_dependencies(integration_bench_report_errors_test taut_cli)
+
+# taut bench --slurm: the array task's environment and the job scripts on their
+# own, then the command end to end with a stand-in sbatch on PATH.
+taut_add_test(integration_slurm_job_test SOURCES slurm_job_test.cpp ${PROJECT_SOURCE_DIR}/apps/slurm_job.cpp
+              ${PROJECT_SOURCE_DIR}/apps/slurm_environment.cpp)
+target_include_directories(integration_slurm_job_test PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+taut_add_test(integration_bench_slurm_test SOURCES bench_slurm_cli_test.cpp LIBRARIES taut_test_support)
+add_dependencies(integration_bench_slurm_test taut_cli)
+# ...and on a real one-node Slurm (slurm-wlm, munge) started by the test;
+# skipped, with the reason, where those are not installed or cannot start.
+add_test(NAME SlurmCluster.SweepArrayMergeAndResume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_cluster_test.sh $<TARGET_FILE:taut_cli> ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/tests/fixtures/plugins
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(SlurmCluster.SweepArrayMergeAndResume PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300
+                     ${TAUT_TEST_ENVIRONMENT})
