@@ -24,6 +24,7 @@
 #include "results_csv.hpp"
 #include "run_row.hpp"
 #include "slurm_environment.hpp"
+#include "slurm_job.hpp"
 #include "sweep.hpp"
 #include "taut/core/status.hpp"
 
@@ -54,6 +55,7 @@ std::string usage_problem(const BenchOptions& o) {
     if (n <= 0) return "--agents " + std::to_string(n) + ": agent counts must be positive";
   if (std::string why = seconds_problem("--time-limit", o.time_limit); !why.empty()) return why;
   if (std::string why = seconds_problem("--kill-after", o.kill_after); !why.empty()) return why;
+  if (!o.mem.empty()) (void)parse_memory_mb(o.mem);  // throws a usage error
   if (o.jobs && (*o.jobs < 1 || *o.jobs > kMaxJobs))
     return "--jobs " + std::to_string(*o.jobs) + ": expected 1 to " + std::to_string(kMaxJobs);
   std::error_code ec;
@@ -183,6 +185,7 @@ int run_bench(const BenchOptions& o) {
     std::cerr << "bench: " << jobs << " run(s) at a time (SLURM_CPUS_PER_TASK; --jobs overrides)\n";
   const double limit = sweep.time_limit.value_or(60.0);
   const double kill_after = o.kill_after.value_or(2.0 * limit + 10.0);
+  const double max_rss_mb = o.mem.empty() ? 0.0 : double(parse_memory_mb(o.mem));
   const std::string exe = self_exe();
   const std::string tmp = make_temp_dir();
   const std::atomic<bool>* cancel = interrupt_flag();
@@ -206,7 +209,7 @@ int run_bench(const BenchOptions& o) {
                                       base + ".json"};
         if (sweep.time_limit) argv.insert(argv.end(), {"--time-limit", std::to_string(*sweep.time_limit)});
         for (const std::string& a : plugin_path_arguments(o.plugin_paths)) argv.push_back(a);
-        children.spawn(static_cast<int>(next), argv, base + ".log", kill_after);
+        children.spawn(static_cast<int>(next), argv, base + ".log", kill_after, max_rss_mb);
         ++next;
       }
       if (children.running() == 0) break;
@@ -286,8 +289,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                   "with --slurm: HH:MM:SS or D-HH:MM:SS per array task (default: its runs' kill deadlines "
                   "x 1.25 + 5 min)");
   cmd->add_option("--mem", o->mem,
-                  "with --slurm: memory per run (500M, 4G); a task asks for --jobs x it x 1.1 + 256M and its runs "
-                  "get TAUT_MEMORY_LIMIT_MB (default: no --mem, the partition's)");
+                  "memory per run (500M, 4G): a run whose resident memory passes it is killed (its row says "
+                  "out_of_memory); with --slurm a task asks for --jobs x it x 1.1 + 256M");
   cmd->add_flag("--submit", o->submit,
                 "with --slurm: submit with sbatch (array, then merge with --dependency=afterany) and print the "
                 "two job ids; sbatch missing or failing exits 33");

@@ -55,6 +55,7 @@ std::vector<std::string> run_arguments(const BenchOptions& o) {
   add("--seeds", joined(o.seeds));
   if (o.time_limit) add("--time-limit", number(*o.time_limit));
   if (o.kill_after) add("--kill-after", number(*o.kill_after));
+  add("--mem", o.mem);
   add("--plans", o.plans_dir);
   for (const std::string& p : o.plugin_paths) add("--plugin-path", p);
   return a;
@@ -109,7 +110,6 @@ std::string slurm_usage_problem(const BenchOptions& o) {
     if (o.array) return "--array needs --slurm";
     if (!o.partition.empty()) return "--partition needs --slurm";
     if (!o.slurm_time.empty()) return "--time needs --slurm (per-run limits: --time-limit)";
-    if (!o.mem.empty()) return "--mem needs --slurm";
     return {};
   }
   if (!o.merge.empty()) return "--slurm makes its own merge job: give the sweep, not --merge";
@@ -122,7 +122,6 @@ std::string slurm_usage_problem(const BenchOptions& o) {
           std::string::npos)
     return "--partition '" + o.partition + "': expected a partition name (letters, digits, _ . , -)";
   if (!o.slurm_time.empty()) (void)parse_slurm_time(o.slurm_time);
-  if (!o.mem.empty()) (void)parse_memory_mb(o.mem);
   return {};
 }
 

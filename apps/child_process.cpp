@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 
 #include "taut/core/status.hpp"
@@ -20,6 +21,19 @@ sigset_t chld_set() {
   sigemptyset(&s);
   sigaddset(&s, SIGCHLD);
   return s;
+}
+
+// The resident memory of a running process in MB, from /proc/PID/statm; 0 if unknown.
+double resident_mb(pid_t pid) {
+  char path[40];
+  std::snprintf(path, sizeof path, "/proc/%d/statm", static_cast<int>(pid));
+  std::FILE* f = std::fopen(path, "r");
+  if (!f) return 0.0;
+  unsigned long long size = 0, resident = 0;
+  const int got = std::fscanf(f, "%llu %llu", &size, &resident);
+  std::fclose(f);
+  if (got != 2) return 0.0;
+  return double(resident) * double(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
 }  // namespace
@@ -36,7 +50,7 @@ ChildSet::~ChildSet() {
 }
 
 void ChildSet::spawn(int id, const std::vector<std::string>& argv, const std::string& log_path,
-                     double kill_after_seconds) {
+                     double kill_after_seconds, double max_rss_mb) {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -52,7 +66,7 @@ void ChildSet::spawn(int id, const std::vector<std::string>& argv, const std::st
     ::execv(args[0], args.data());
     _exit(127);
   }
-  children_.push_back({pid, id, now, now, false, false});
+  children_.push_back({pid, id, now, now, false, false, max_rss_mb, false});
   if (kill_after_seconds > 0.0) {
     children_.back().has_deadline = true;
     children_.back().deadline =
@@ -74,7 +88,8 @@ std::vector<ChildExit> ChildSet::wait(std::chrono::milliseconds max_wait) {
       e.id = it->id;
       e.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - it->started).count();
       e.peak_rss_mb = static_cast<double>(ru.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB
-      e.timed_out = it->killed;
+      e.over_memory = it->over_memory;
+      e.timed_out = it->killed && !it->over_memory;
       if (WIFEXITED(status)) e.exit_code = WEXITSTATUS(status);
       if (WIFSIGNALED(status)) e.signal = WTERMSIG(status);
       children_.erase(it);
@@ -86,6 +101,14 @@ std::vector<ChildExit> ChildSet::wait(std::chrono::milliseconds max_wait) {
   const Clock::time_point now = Clock::now();
   Clock::time_point wake = now + max_wait;
   for (Child& c : children_) {
+    if (c.max_rss_mb > 0.0 && !c.killed) {
+      wake = std::min(wake, now + std::chrono::milliseconds(100));
+      if (resident_mb(c.pid) > c.max_rss_mb) {
+        ::kill(c.pid, SIGKILL);
+        c.killed = c.over_memory = true;
+        continue;
+      }
+    }
     if (!c.has_deadline || c.killed) continue;
     if (c.deadline <= now) {
       ::kill(c.pid, SIGKILL);

@@ -105,6 +105,7 @@ void fill_stats(ResultRow& row, const Json& plan) {
 }  // namespace
 
 std::string status_word(const ChildExit& e) {
+  if (e.over_memory) return "out_of_memory";
   if (e.timed_out) return "timeout";
   if (e.signal) return "crashed";
   switch (e.exit_code) {
@@ -127,14 +128,17 @@ ResultRow make_row(const Run& run, const ChildExit& e, const std::string& plan_p
   v["config"] = run.key.config;
   v["seed"] = std::to_string(run.key.seed);
   v["status"] = status_word(e);
-  v["exit_code"] = e.signal || e.timed_out ? "" : std::to_string(e.exit_code);
+  const bool killed = e.timed_out || e.over_memory;
+  v["exit_code"] = e.signal || killed ? "" : std::to_string(e.exit_code);
   v["solved"] = "0";
   v["wall_ms"] = fixed3(e.wall_ms);
   v["peak_rss_mb"] = fixed3(e.peak_rss_mb);
   if (std::filesystem::exists(plan_path))
     if (const Json plan = read_plan_summary(plan_path); plan.is_object()) fill_stats(row, plan);
-  if (e.exit_code != 0 || e.signal || e.timed_out) v["solved"] = "0";
-  if (e.timed_out)
+  if (e.exit_code != 0 || e.signal || killed) v["solved"] = "0";
+  if (e.over_memory)
+    v["message"] = "killed at " + num(std::round(e.peak_rss_mb)) + " MB resident, over the run's memory (--mem)";
+  else if (e.timed_out)
     v["message"] = "killed after " + num(std::round(e.wall_ms) / 1000.0) + " s (sweep time-out)";
   else if (e.signal)
     v["message"] = "ended by signal " + std::to_string(e.signal) + " (" + strsignal(e.signal) + ")" +

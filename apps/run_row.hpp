@@ -11,8 +11,9 @@
 namespace taut::cli {
 
 // Status words: solved, no_solution, invalid, time_limit, cancelled,
-// out_of_memory, error (any other exit code), timeout (killed by the sweep
-// at its deadline), crashed (ended by a signal).
+// out_of_memory (exit 22, or killed by the sweep over --mem), error (any
+// other exit code), timeout (killed by the sweep at its deadline), crashed
+// (ended by a signal).
 std::string status_word(const ChildExit& e);
 
 // `plan_path` may not exist (the run wrote nothing); `log_path` holds the

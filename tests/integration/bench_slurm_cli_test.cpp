@@ -266,4 +266,23 @@ TEST_F(BenchSlurm, SbatchMissingOrFailingIsOneLineExit33) {
   EXPECT_NE(r.output.find("printed no job id"), std::string::npos) << r.output;
 }
 
+// --mem is each run's memory, here as on a cluster: a run past it is killed
+// at once (not at its kill deadline) and its row says so.
+TEST_F(BenchSlurm, ARunOverItsMemoryIsKilledAsOutOfMemory) {
+  const std::string hog = dir_.write("hog.toml", "[pipeline]\nstages = [\"generator\"]\nplugin_path = [\"" +
+                                                     std::string(TAUT_MOCK_PLUGIN_DIR) +
+                                                     "\"]\n[generator]\ntype = \"mock_throwing\"\n"
+                                                     "fail_in = \"hog\"\n");
+  const std::string csv = dir_.file("hog.csv");
+  const CliRun r = taut::test_support::run_taut(
+      "bench --map maps/random-32-32-20.map --scen maps/random-32-32-20-random-1.scen --agents 2 --config " + hog +
+      " --mem 300M --kill-after 60 --out " + csv);
+  const std::vector<std::string> lines = lines_of(slurp(csv));
+  ASSERT_EQ(lines.size(), 2u) << r.output;
+  EXPECT_NE(lines[1].find(",out_of_memory,"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[1].find("over the run's memory (--mem)"), std::string::npos) << lines[1];
+  const CliRun bad = taut::test_support::run_taut("bench " + sweep_ + " --data maps --mem 0 --out " + csv);
+  EXPECT_EQ(bad.code, 33) << bad.output;
+}
+
 }  // namespace
