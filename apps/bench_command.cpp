@@ -272,6 +272,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--time-limit", o->time_limit, "seconds per run (default: each config's own)");
   cmd->add_option("--kill-after", o->kill_after,
                   "kill a run after this many seconds (default: 2 x time limit + 10; the row says timeout)");
+  cmd->add_option("--mem", o->mem,
+                  "memory per run (500M, 4G): a run whose resident memory passes it is killed (its row says "
+                  "out_of_memory); with --slurm a task asks for --jobs x it x 1.1 + 256M");
   cmd->add_option("--out,-o", o->out, "results CSV: created, or resumed (its runs are skipped)");
   cmd->add_option("--shard", o->shard,
                   "K/N: only every N-th run starting at run K (0 <= K < N); auto: K/N of this Slurm array task");
@@ -281,16 +284,13 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--dry-run", o->dry_run, "list the runs (after --shard) and exit");
   cmd->add_flag("--slurm", o->slurm,
                 "write OUT.shards/array.sbatch (a job array: task K runs --shard K/N into its own CSV) and "
-                "merge.sbatch (merges them into OUT after the array); print the sbatch commands. Given again, "
-                "only the unfinished tasks (their done rows are kept); all done: merges");
+                "merge.sbatch (merges them into OUT), and print the sbatch commands; given again: only the "
+                "unfinished tasks (their finished rows are kept), or, all done, the merge");
   cmd->add_option("--array", o->array, "with --slurm: N array tasks (default: one per run, at most 100)");
   cmd->add_option("--partition", o->partition, "with --slurm: the Slurm partition (default: the cluster's)");
   cmd->add_option("--time", o->slurm_time,
                   "with --slurm: HH:MM:SS or D-HH:MM:SS per array task (default: its runs' kill deadlines "
                   "x 1.25 + 5 min)");
-  cmd->add_option("--mem", o->mem,
-                  "memory per run (500M, 4G): a run whose resident memory passes it is killed (its row says "
-                  "out_of_memory); with --slurm a task asks for --jobs x it x 1.1 + 256M");
   cmd->add_flag("--submit", o->submit,
                 "with --slurm: submit with sbatch (array, then merge with --dependency=afterany) and print the "
                 "two job ids; sbatch missing or failing exits 33");
