@@ -27,7 +27,7 @@ done
 [ "$(id -u)" -eq 0 ] || skip "slurmd needs root here"
 
 test_start=$(date +%s.%N)
-work=$(mktemp -d /tmp/taut-slurm.XXXXXX)
+work=$(mktemp -d "${TMPDIR:-/tmp}/taut-slurm.XXXXXX")
 chmod 700 "$work"
 daemons=()
 cleanup() {
@@ -114,12 +114,17 @@ done
 [ "$state" = idle ] || skip "Slurm did not start (node state '$state'): $(tail -n 3 "$work/slurmctld.log" "$work/slurmd.log" 2> /dev/null)"
 echo "one-node Slurm up in $(elapsed "$test_start") s (ports $ctld_port, $slurmd_port; $hw)"
 
-# Waits until none of the jobs is queued or running (at most $2 s).
+# Waits until squeue says every one of the jobs (and array task) ended, at most $2 s.
 wait_jobs() {
-  local jobs=$1 limit=$2 start
+  local jobs=$1 limit=$2 start states
   start=$(date +%s)
-  while [ -n "$(squeue -h -j "$jobs" -o %i 2> /dev/null)" ]; do
-    [ $(($(date +%s) - start)) -lt "$limit" ] || fail "jobs $jobs still queued after $limit s: $(squeue)"
+  while :; do
+    if states=$(squeue -h --states=all --jobs="$jobs" -o %T 2> /dev/null) && [ -n "$states" ] &&
+      ! grep -qvE '^(COMPLETED|CANCELLED|FAILED|TIMEOUT|NODE_FAIL|OUT_OF_MEMORY|PREEMPTED|BOOT_FAIL|DEADLINE)$' \
+        <<< "$states"; then
+      return 0
+    fi
+    [ $(($(date +%s) - start)) -lt "$limit" ] || fail "jobs $jobs not ended after $limit s: $(squeue --states=all)"
     sleep 0.2
   done
 }
