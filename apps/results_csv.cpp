@@ -1,6 +1,7 @@
 #include "results_csv.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -210,26 +211,39 @@ std::vector<ResultRow> read_results(const std::string& path) { return rows_from(
 
 ResultsFile::ResultsFile(const std::string& path) : path_(path) {
   std::error_code ec;
-  // A device or FIFO (/dev/null) is written, never read back.
-  const bool existed = fs::is_regular_file(path, ec) && fs::file_size(path, ec) > 0 && !ec;
-  if (existed) {
-    const std::string text = read_all(path);
-    std::string partial;
-    parse_csv(text, &partial);
-    for (const ResultRow& r : rows_from(path, text.substr(0, text.size() - partial.size()))) {
-      keys_.insert(r.key());
-      ++existing_;
-    }
-    if (!partial.empty()) {  // a row cut short by a kill: drop it, the run is redone
-      fs::resize_file(path, text.size() - partial.size(), ec);
-      if (ec) io_fail(path, "cannot cut off its partial last line: " + ec.message());
-    }
-  }
+  if (fs::is_directory(path, ec)) io_fail(path, "is a folder, not a results CSV");
   fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) io_fail(path, std::string("cannot open for appending: ") + std::strerror(errno));
-  if (!existed) {
-    const std::string header = csv_line(result_columns()) + '\n';
-    if (!write_all(fd_, header)) io_fail(path, std::string("cannot write: ") + std::strerror(errno));
+  // One writer at a time (a second sweep or a resubmitted array task on the
+  // same CSV would interleave rows); a file system without locks goes on.
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK) {
+    ::close(fd_);
+    fd_ = -1;
+    io_fail(path, "another taut bench is writing it; wait for that one to end, or give another --out");
+  }
+  try {
+    // A device or FIFO (/dev/null) is written, never read back.
+    const bool existed = fs::is_regular_file(path, ec) && fs::file_size(path, ec) > 0 && !ec;
+    if (existed) {
+      const std::string text = read_all(path);
+      std::string partial;
+      parse_csv(text, &partial);
+      for (const ResultRow& r : rows_from(path, text.substr(0, text.size() - partial.size()))) {
+        keys_.insert(r.key());
+        ++existing_;
+      }
+      if (!partial.empty()) {  // a row cut short by a kill: drop it, the run is redone
+        fs::resize_file(path, text.size() - partial.size(), ec);
+        if (ec) io_fail(path, "cannot cut off its partial last line: " + ec.message());
+      }
+    } else {
+      const std::string header = csv_line(result_columns()) + '\n';
+      if (!write_all(fd_, header)) io_fail(path, std::string("cannot write: ") + std::strerror(errno));
+    }
+  } catch (...) {  // the lock goes with the descriptor
+    ::close(fd_);
+    fd_ = -1;
+    throw;
   }
 }
 

@@ -41,7 +41,9 @@ std::vector<ResultRow> read_results(const std::string& path);
 class ResultsFile {
  public:
   // Creates the file with its header, or opens an existing one: checks its
-  // header, cuts off a partial last line, and loads its keys.
+  // header, cuts off a partial last line, and loads its keys. Holds an
+  // exclusive lock (flock) while open: a second writer of the same file gets
+  // Error(InputError) "another taut bench is writing it".
   explicit ResultsFile(const std::string& path);
   ~ResultsFile();
   ResultsFile(const ResultsFile&) = delete;

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +17,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "common/cli_run.hpp"
@@ -283,6 +286,33 @@ TEST_F(BenchSlurm, ARunOverItsMemoryIsKilledAsOutOfMemory) {
   EXPECT_NE(lines[1].find("over the run's memory (--mem)"), std::string::npos) << lines[1];
   const CliRun bad = taut::test_support::run_taut("bench " + sweep_ + " --data maps --mem 0 --out " + csv);
   EXPECT_EQ(bad.code, 33) << bad.output;
+}
+
+// A task resubmitted while the first one still runs (or two sweeps given one
+// --out) must not interleave rows: the second writer is refused at once.
+TEST_F(BenchSlurm, ASecondWriterOfTheSameCsvIsRefused) {
+  const std::string hang = dir_.write("hang.toml", "[pipeline]\nstages = [\"generator\"]\nplugin_path = [\"" +
+                                                       std::string(TAUT_MOCK_PLUGIN_DIR) +
+                                                       "\"]\n[generator]\ntype = \"mock_throwing\"\n"
+                                                       "fail_in = \"hang\"\n");
+  const std::string csv = dir_.file("shared.csv");
+  const std::string sweep = "bench --map maps/random-32-32-20.map --scen maps/random-32-32-20-random-1.scen "
+                            "--agents 2 --config " + hang + " --kill-after 3 --out " + csv;
+  FILE* first = popen((std::string(TAUT_CLI) + " " + sweep + " 2>&1").c_str(), "r");
+  ASSERT_NE(first, nullptr);
+  for (int i = 0; i < 200 && slurp(csv).empty(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_FALSE(slurp(csv).empty());
+  const CliRun second = taut::test_support::run_taut(sweep);
+  EXPECT_EQ(second.code, 30) << second.output;
+  EXPECT_NE(second.output.find(csv + ": another taut bench is writing it"), std::string::npos) << second.output;
+  EXPECT_EQ(lines_of(second.output).size(), 1u) << second.output;
+  pclose(first);
+  // The first one's row, once; afterwards the file is free again.
+  EXPECT_EQ(keys_of(csv).size(), 1u);
+  EXPECT_EQ(lines_of(slurp(csv)).size(), 2u);
+  const CliRun after = taut::test_support::run_taut(sweep);
+  EXPECT_EQ(after.code, 0) << after.output;
+  EXPECT_NE(after.output.find("1 of 1 runs already in"), std::string::npos) << after.output;
 }
 
 }  // namespace
