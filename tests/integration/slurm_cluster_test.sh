@@ -32,6 +32,11 @@ chmod 700 "$work"
 daemons=()
 cleanup() {
   local rc=$?
+  # Jobs still running (a failed check) end first, so no job step outlives the daemons.
+  if [ "${SLURM_CONF:-}" = "$work/slurm.conf" ] && [ -n "$(squeue -h -o %i 2> /dev/null)" ]; then
+    scancel --user="$(id -un)" 2> /dev/null || true
+    for _ in $(seq 50); do [ -z "$(squeue -h -o %i 2> /dev/null)" ] && break; sleep 0.2; done
+  fi
   for pid in "${daemons[@]}"; do kill "$pid" 2> /dev/null || true; done
   for pid in "${daemons[@]}"; do
     for _ in $(seq 50); do kill -0 "$pid" 2> /dev/null || break; sleep 0.1; done
