@@ -56,8 +56,8 @@ std::string array_script(const SlurmJob& job) {
     << "#SBATCH --time=" << job.time << '\n';
   if (job.run_mem_mb) s << "#SBATCH --mem=" << task_memory_mb(job.cpus, *job.run_mem_mb) << "M\n";
   common_lines(s, job, "task-%a.log");
-  s << "# Task K of " << n << " runs the sweep's runs K, K+" << n << ", K+2x" << n
-    << ", ... into its own CSV, " << job.cpus << " at a time\n"
+  s << "# Task K of N = " << n << " runs the sweep's runs K, K + N, K + 2N, ... into its own CSV, " << job.cpus
+    << " at a time\n"
     << "# (SLURM_CPUS_PER_TASK). Runs already in that CSV are skipped: resubmitting resumes.\n";
   s << "cd " << shell_quote(job.workdir) << " || exit 30\n";
   if (job.run_mem_mb) s << "export TAUT_MEMORY_LIMIT_MB=" << *job.run_mem_mb << '\n';
