@@ -140,6 +140,7 @@ int run_slurm(const BenchOptions& o, const Sweep& sweep, const std::vector<Run>&
     if (const std::string why = sbatch_path_problem(what, path); !why.empty())
       throw Error(Code::UsageError, "bench: " + why);
   job.run_args = run_arguments(o);
+  job.runs = runs.size();
   job.array = o.array.value_or(static_cast<int>(std::min<std::size_t>(runs.size(), kDefaultArray)));
   job.cpus = sweep.jobs.value_or(1);
   const std::size_t per_task = (runs.size() + std::size_t(job.array) - 1) / std::size_t(job.array);

@@ -89,8 +89,13 @@ std::string merge_script(const SlurmJob& job) {
     << " >&2\n"
     << "  exit 30\n"
     << "fi\n"
-    << "exec " << command_line({job.taut, "bench", "--merge"}) << " \"${shards[@]}\" --out "
-    << shell_quote(job.out) << '\n';
+    << command_line({job.taut, "bench", "--merge"}) << " \"${shards[@]}\" --out " << shell_quote(job.out)
+    << " || exit $?\n"
+    << "rows=$(($(wc -l < " << shell_quote(job.out) << ") - 1))\n"
+    << "if [ \"$rows\" -lt " << job.runs << " ]; then\n"
+    << "  echo \"taut: bench: $rows of " << job.runs << " runs merged; give the same taut bench --slurm command "
+    << "again to run the rest\" >&2\n"
+    << "fi\n";
   return s.str();
 }
 

@@ -6,7 +6,8 @@
 // CSV with `taut bench --merge`. The scripts are plain sbatch files:
 //
 //   SHARDS/array.sbatch   #SBATCH --array=0-(N-1), --cpus-per-task, --time, --mem
-//   SHARDS/merge.sbatch   merges the shards that wrote a CSV
+//   SHARDS/merge.sbatch   merges the shards that wrote a CSV, and says so
+//                         when runs are missing
 //   SHARDS/task-K.log     each task's output (appended across resubmissions)
 //
 // Limits: each run is killed by taut after its kill deadline (--kill-after,
@@ -28,6 +29,7 @@ struct SlurmJob {
   std::string shard_dir;               // absolute
   std::string out;                     // the merged results CSV
   std::vector<std::string> run_args;   // `bench ...` arguments of every task, without --shard/--out
+  std::size_t runs = 0;                // in the whole sweep
   int array = 1;                       // N
   int cpus = 1;                        // runs at a time per task
   std::string time;                    // Slurm's [D-]HH:MM:SS, per task

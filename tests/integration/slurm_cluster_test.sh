@@ -210,6 +210,8 @@ before=$(rows "$shard0")
 [ "$before" -ge 1 ] && [ "$before" -lt 4 ] || fail "task 0 was to be cancelled mid-run: $before of 4 rows"
 [ "$(rows "$shard1")" -eq 4 ] || fail "task 1 wrote $(rows "$shard1") of 4 rows"
 [ "$(rows slow.csv)" -lt 8 ] || fail "the merge after a cancelled task has every row"
+grep -q "runs merged; give the same taut bench --slurm command again" slow.csv.shards/merge.log ||
+  fail "the merge job did not say runs are missing"
 cp "$shard0" shard0.before
 cp "$shard1" shard1.before
 read -r array_id merge_id < <("${resume_cmd[@]}" 2> submit3.log) || fail "resubmission: $(cat submit3.log)"

@@ -118,6 +118,7 @@ SlurmJob job_of(int array, int cpus) {
   j.shard_dir = "/home/u/study/results.csv.shards";
   j.out = "/home/u/study/results.csv";
   j.run_args = {"bench", "paper.toml", "--data", "data/mapf"};
+  j.runs = 24;
   j.array = array;
   j.cpus = cpus;
   j.time = slurm_time(task_seconds(6, cpus, 130.0));
@@ -145,9 +146,12 @@ TEST(SlurmJob, TheMergeScriptJoinsEveryShardThatWroteACsvIntoTheResults) {
   const std::string s = merge_script(job_of(4, 2));
   EXPECT_TRUE(has(s, "for k in $(seq 0 3); do\n")) << s;
   EXPECT_TRUE(has(s, "f='/home/u/study/results.csv.shards/shard-'\"${k}\"'-of-4.csv'\n")) << s;
-  EXPECT_TRUE(has(s, "exec '/opt/taut/bin/taut' 'bench' '--merge' \"${shards[@]}\" --out "
-                     "'/home/u/study/results.csv'\n"))
+  EXPECT_TRUE(has(s, "'/opt/taut/bin/taut' 'bench' '--merge' \"${shards[@]}\" --out "
+                     "'/home/u/study/results.csv' || exit $?\n"))
       << s;
+  // Fewer rows than the sweep's runs: the log says what to do.
+  EXPECT_TRUE(has(s, "if [ \"$rows\" -lt 24 ]; then\n")) << s;
+  EXPECT_TRUE(has(s, "give the same taut bench --slurm command again")) << s;
   EXPECT_TRUE(has(s, "#SBATCH --output=/home/u/study/results.csv.shards/merge.log\n")) << s;
   EXPECT_FALSE(has(s, "--array")) << s;
 }
