@@ -80,8 +80,14 @@ std::string table(const ReportData& data, const std::vector<Column>& wanted, con
           continue;
         }
         any = true;
-        line += " " + (std::isnan(cell.median) ? std::string("–") : c.format(cell.median)) + " (" +
-                std::to_string(cell.solved) + "/" + std::to_string(cell.runs) + ") |";
+        // Appended piece by piece (a chain of + trips GCC 12's -Wrestrict).
+        line += ' ';
+        line += std::isnan(cell.median) ? std::string("–") : c.format(cell.median);
+        line += " (";
+        line += std::to_string(cell.solved);
+        line += '/';
+        line += std::to_string(cell.runs);
+        line += ") |";
       }
       if (any) out += line + "\n";
     }
@@ -107,9 +113,13 @@ std::string status_table(const ReportData& data) {
       auto it = by_status.find(s);
       const int n = it == by_status.end() ? 0 : it->second;
       total += n;
-      out += " " + std::to_string(n) + " |";
+      out += ' ';
+      out += std::to_string(n);  // piece by piece: a chain of + trips GCC 12's -Wrestrict
+      out += " |";
     }
-    out += " " + std::to_string(total) + " |\n";
+    out += ' ';
+    out += std::to_string(total);
+    out += " |\n";
   }
   return out;
 }
