@@ -216,5 +216,25 @@ TEST(Execution, WithoutDelaysTheExecutedRunIsThePlan) {
   EXPECT_EQ(a.rec.positions.back()[0], r.grid.id(13, 1));
 }
 
+// A convoy of three in the corridor, the tail held for 20 steps from step 1:
+// the two in front are not behind it and reach their errands meanwhile.
+TEST(Execution, ARobotHeldAtAConvoysTailHoldsNobodyInFront) {
+  Trial r = fleet(kCorridor, {{4, 1}, {3, 1}, {2, 1}});
+  Task a{0, 0, {r.grid.id(13, 1)}}, b{0, 0, {r.grid.id(12, 1)}}, c{0, 0, {r.grid.id(11, 1)}};
+  ScriptedSource source({a, b, c});
+  OwnTask assigner;
+  FixedDelays delays({{1, 2, 20}});
+  Watched executor;
+  execute(r, source, assigner, &delays, &executor, RunnerOptions{}, 40);
+  ASSERT_TRUE(r.status.ok()) << r.status.describe();
+  ASSERT_GE(r.rec.positions.size(), 20u);
+  int early = 0;  // tasks finished while the tail is held
+  for (std::size_t k = 0; k < 20; ++k) early += r.rec.steps[k].tasks_finished;
+  EXPECT_EQ(early, 2);
+  EXPECT_EQ(r.rec.positions[15][0], r.grid.id(13, 1));
+  EXPECT_EQ(executor.deadlocks, 0);
+  EXPECT_TRUE(r.executed_valid());
+}
+
 }  // namespace
 }  // namespace taut

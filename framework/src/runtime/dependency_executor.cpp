@@ -127,7 +127,12 @@ void DependencyExecutor::commit(const CommittedWindow& w) {
               continue;
             if (polyline_distance(st.sweep.points, other->sweep.points) >= r + 1e-9) continue;
             if (e.time == a) {
-              st.with.push_back(e.agent);
+              // i may go while e.agent holds at the start of its step, if it
+              // keeps clear of that point and e.agent's sweep keeps clear of
+              // where i then waits (the end of i's step).
+              const bool lead = polyline_distance(st.sweep.points, {other->sweep.points.front()}) >= r + 1e-9 &&
+                                polyline_distance(other->sweep.points, {st.sweep.points.back()}) >= r + 1e-9;
+              st.with.push_back({e.agent, lead});
               ++couplings_;
               continue;
             }
@@ -159,7 +164,8 @@ void DependencyExecutor::decide(const std::vector<std::int64_t>& prog, const std
     ready_[i] = ok;
   }
   if (!enforce_) return;
-  // Coupled steps go together: one that cannot go holds the others.
+  // Rule (2): a step whose coupled partner does not take its own step now
+  // (it holds, or has not reached it) waits too, unless it may lead it.
   work_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const Step* st = front(i);
@@ -168,8 +174,8 @@ void DependencyExecutor::decide(const std::vector<std::int64_t>& prog, const std
       work_.push_back(std::int32_t(i));
       continue;
     }
-    for (std::int32_t j : st->with)
-      if (prog[std::size_t(j)] != prog[i]) {
+    for (const Couple& c : st->with)
+      if (prog[std::size_t(c.agent)] < prog[i] && !c.lead) {
         ready_[i] = 0;
         work_.push_back(std::int32_t(i));
         break;
@@ -178,11 +184,18 @@ void DependencyExecutor::decide(const std::vector<std::int64_t>& prog, const std
   while (!work_.empty()) {
     const std::size_t x = std::size_t(work_.back());
     work_.pop_back();
-    for (std::int32_t k : front(x)->with)
-      if (ready_[std::size_t(k)] && prog[std::size_t(k)] == prog[x]) {
-        ready_[std::size_t(k)] = 0;
-        work_.push_back(k);
-      }
+    const Step* sx = front(x);
+    if (sx == nullptr) continue;
+    for (const Couple& c : sx->with) {
+      const std::size_t k = std::size_t(c.agent);
+      if (!ready_[k] || prog[k] != prog[x]) continue;
+      for (const Couple& back : front(k)->with)
+        if (back.agent == std::int32_t(x) && !back.lead) {
+          ready_[k] = 0;
+          work_.push_back(std::int32_t(k));
+          break;
+        }
+    }
   }
 }
 
@@ -224,3 +237,4 @@ void DependencyExecutor::advance(std::int64_t, const std::vector<std::int64_t>& 
 }
 
 }  // namespace taut
+

@@ -10,20 +10,25 @@
 // (segment to segment, exact up to a margin of 1e-9). Rules:
 //   (1) i may start step a only once every agent j whose step b < a
 //       conflicts with it has finished step b;
-//   (2) steps at the same plan time a that conflict are taken together or not
-//       at all (one that cannot go holds the other).
+//   (2) of two conflicting steps at the same plan time a, i's may go while j
+//       has not taken its own (j holds at the start of it, or has not reached
+//       it) only if i leads j: i's sweep keeps clear of j's start and j's
+//       sweep keeps clear of i's end. A convoy's leader leads its follower,
+//       not the other way round, so a held robot stops only those behind it.
 //
 // Collision-free under any delays, given a valid plan. Each agent is always at
 // plan time p_i: sweeping its step p_i, or holding at the start of it (the end
 // of step p_i - 1). Take two agents with p_j <= p_i. If p_j == p_i they either
-// move together, as planned, or one holds at a point of its sweep that, by (2),
-// does not conflict with the other's sweep. If p_j < p_i - 1, i started step
-// p_i - 1 (and, if it moves, p_i) only after every conflicting step of j before
-// them was done, so j's step p_j, which holds j's position, conflicts with
-// neither. If p_j == p_i - 1, j's step p_i - 1 is not done while i's is: by
-// (2) they do not conflict, and i's step p_i does not conflict with it by (1).
-// Holding agents sit on points of their sweeps, moving agents inside theirs,
-// and each agent's sweeps are obstacle-free by the plan's validity.
+// move together, as planned, or one holds at the start of its sweep while the
+// other moves, which (2) allows only when the mover keeps clear of that point.
+// If p_j < p_i - 1, i started step p_i - 1 (and, if it moves, p_i) only after
+// every conflicting step of j before them was done, so j's step p_j, which
+// holds j's position, conflicts with neither. If p_j == p_i - 1, j's step
+// p_i - 1 is not done while i's is: either they do not conflict, or i led j
+// there, and then j's sweep keeps clear of i's end of step p_i - 1, where i
+// holds; i's step p_i does not conflict with j's p_i - 1 by (1). Holding
+// agents sit on points of their sweeps, moving agents inside theirs, and each
+// agent's sweeps are obstacle-free by the plan's validity.
 //
 // (3) An agent behind the one furthest ahead in plan time runs its planned
 //     waits (steps without motion) at once, under (1) and (2), to catch up:
@@ -32,9 +37,10 @@
 //     plan ends, so its lag shrinks by a window each window.
 //
 // Deadlock-free under finite delays: the agents at the smallest plan time
-// depend only on finished steps (1), and rule (2) groups only agents at that
-// same time, so once their delays are over they all go. Hence plan time keeps
-// growing for someone; by induction every committed step is executed.
+// depend only on finished steps (1), and rule (2) holds them back only for
+// agents at that same time, so once their delays are over they all go. Hence
+// plan time keeps growing for someone; by induction every committed step is
+// executed.
 //
 // Cost: a spatial hash of the steps not executed yet, one bucket per cell;
 // committing a step looks up the buckets its sweep's box covers.
@@ -67,11 +73,15 @@ class TAUT_API DependencyExecutor : public Executor {
     Vec2 lo, hi;               // its bounding box
     bool still = false;        // no motion (a planned wait)
   };
+  struct Couple {
+    std::int32_t agent;  // its step at the same plan time conflicts
+    bool lead;           // this step may go while it holds (rule 2)
+  };
   struct Step {
     std::int64_t time = 0;
     Sweep sweep;
     std::vector<std::pair<std::int32_t, std::int64_t>> after;  // (agent, last step of it to wait for)
-    std::vector<std::int32_t> with;                           // agents to move with
+    std::vector<Couple> with;                                 // agents to move with
   };
   struct Entry {
     std::int32_t agent;
