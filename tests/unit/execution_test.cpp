@@ -236,34 +236,5 @@ TEST(Execution, ARobotHeldAtAConvoysTailHoldsNobodyInFront) {
   EXPECT_TRUE(r.executed_valid());
 }
 
-// Two corridors, one robot in each driving its length, one-step windows. A
-// robot delayed for d steps loses d steps, not more: once it has caught up
-// with its committed motion (only planned waits left, at the cell where its
-// plan ends), the next window plans it on, not held for another window.
-TEST(Execution, ARobotDelayedForDStepsArrivesDStepsLate) {
-  const char* two = "type octile\nheight 5\nwidth 15\nmap\n@@@@@@@@@@@@@@@\n...............\n@@@@@@@@@@@@@@@\n"
-                    "...............\n@@@@@@@@@@@@@@@\n";
-  auto arrival = [&](std::int32_t d) {
-    Trial r = fleet(two, {{0, 1}, {0, 3}});
-    Task a{0, 0, {r.grid.id(14, 1)}}, b{0, 0, {r.grid.id(14, 3)}};
-    ScriptedSource source({a, b});
-    OwnTask assigner;
-    FixedDelays delays(d > 0 ? std::vector<DelayEvent>{{2, 0, d}} : std::vector<DelayEvent>{});
-    Watched executor;
-    RunnerOptions o;
-    o.window = 1;
-    o.replan_every = 1;
-    execute(r, source, assigner, &delays, &executor, o, 30);
-    EXPECT_TRUE(r.status.ok()) << r.status.describe();
-    EXPECT_TRUE(r.executed_valid());
-    for (std::size_t k = 0; k < r.rec.positions.size(); ++k)
-      if (r.rec.positions[k][0] == r.grid.id(14, 1)) return int(k);
-    return -1;
-  };
-  const int on_time = arrival(0);
-  ASSERT_GT(on_time, 0);
-  for (std::int32_t d : {1, 2, 3}) EXPECT_EQ(arrival(d), on_time + d) << "delay " << d;
-}
-
 }  // namespace
 }  // namespace taut

@@ -28,13 +28,6 @@ bool still(const RunLoop::PlannedStep& p) {
 
 }  // namespace
 
-bool RunLoop::behind(std::size_t i) const {
-  if (!lagging(i)) return false;
-  for (const PlannedStep& p : queue_[i])
-    if (!still(p)) return true;
-  return false;
-}
-
 void RunLoop::commit(const PipelineResult& r) {
   const int done = r.raw.steps();
   plugs_.executor.commit({&grid_, plan_time_, done, &r.trajectories, &radii_});

@@ -173,10 +173,8 @@ bool RunLoop::time_to_plan(std::int64_t steps) const {
   return *hi == plan_time_ && plan_time_ - *lo <= options_.max_lag;
 }
 
-// An agent still moving along earlier windows (hold_laggards; one with only
-// planned waits left is where its committed plan ends already and runs them
-// at once) or held by a delay at wall step `step` cannot follow the window as
-// planned: with
+// An agent still executing earlier windows (hold_laggards) or held by a delay
+// at wall step `step` cannot follow the window as planned: with
 // plan_around_held the window holds it in place (Query::held) and the others
 // plan around it; without, it is planned to wait (its goal is its cell) but
 // may be pushed. A lagging agent runs those waits at once when it gets there;
@@ -186,7 +184,7 @@ void RunLoop::mark_held(std::int64_t step) {
   plan_held_.assign(n_, 0);
   reserved_.clear();
   for (std::size_t i = 0; i < n_; ++i) {
-    const bool lags = options_.hold_laggards && behind(i);
+    const bool lags = options_.hold_laggards && lagging(i);
     if (options_.plan_around_held && (lags || delayed_until_[i] > step))
       plan_held_[i] = 1;
     else if (lags || broken_[i])
@@ -196,7 +194,7 @@ void RunLoop::mark_held(std::int64_t step) {
   taken_.resize(grid_.size(), 0);
   for (std::size_t i = 0; i < n_; ++i) taken_[pos_[i]] = 1;
   for (std::size_t i = 0; i < n_; ++i) {
-    if (!behind(i)) continue;
+    if (!lagging(i)) continue;
     auto reserve = [&](CellId c) {
       if (taken_[c]) return;
       taken_[c] = 1;

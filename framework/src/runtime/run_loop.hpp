@@ -74,9 +74,6 @@ class RunLoop {
   Status emit_window(std::int64_t step);
 
   bool lagging(std::size_t i) const { return progress_[i] < plan_time_; }
-  // run_execute.cpp: lagging with motion left to execute (planned waits
-  // where its committed plan ends it runs at once: it is there already).
-  bool behind(std::size_t i) const;
 
  public:
   // One committed unit step of an agent, waiting to be executed.
