@@ -61,14 +61,7 @@ Execution make_execution(const ExecutionFlags& f, const std::optional<LorrProble
     e.said = "delays from " + f.delays;
   }
   if (f.compare_no_delays && !e.delays) usage("--compare-no-delays: this run has no delays to compare");
-  if (!f.events.empty()) {
-    e.events = read_floor_events(f.events, grid, agents);
-    for (const FloorEvent& ev : e.events)
-      if (ev.kind != FloorEvent::Kind::Fail)
-        throw Error(Code::InputError, f.events + ":" + std::to_string(ev.line) +
-                                          ": taut run does not apply map changes (block, unblock) yet; "
-                                          "breakdowns (fail) it does");
-  }
+  if (!f.events.empty()) e.events = read_floor_events(f.events, grid, agents);
   return e;
 }
 

@@ -142,6 +142,9 @@ Stats RunReport::summary(const RunStats& s, std::size_t agents) const {
   out["dependency_waits"] = double(s.dependency_waits);
   out["breakdowns"] = double(s.breakdowns);
   out["blocked_waits"] = double(s.blocked_waits);
+  out["map_changes"] = double(s.map_changes);
+  out["tables_rebuilt"] = double(s.tables_rebuilt);
+  out["unreachable_tasks"] = double(s.unreachable_tasks);
   out["idle_without_task_fraction"] = totals_.starved_fraction();
   // No collapse: tasks per step over the last 500 steps against the best
   // 500-step window.
@@ -189,6 +192,10 @@ std::string RunReport::text(const Stats& m, const RunStats& s) const {
     os << "floor: " << s.delay_events << " delays (" << s.delayed_agent_steps << " agent-steps held), "
        << s.dependency_waits << " agent-steps waiting on others (dependencies), " << s.breakdowns
        << " breakdowns, " << s.blocked_waits << " agent-steps waiting for an errand a broken-down agent holds\n";
+  if (s.map_changes > 0 || s.unreachable_tasks > 0)
+    os << "map: " << s.map_changes << " changes applied, " << s.tables_rebuilt << " distance tables rebuilt, "
+       << s.blocked_waits << " agent-steps waiting on a blocked errand, " << s.unreachable_tasks
+       << " tasks dropped (every errand left closed or cut off)\n";
   // Throughput capped by the task stream, not by the planner.
   if (m.at("idle_without_task_fraction") >= kTasksLimitFraction)
     os << "tasks were the limit: " << 100.0 * m.at("idle_without_task_fraction")

@@ -482,7 +482,8 @@ TEST_F(RunFloorCli, BadFloorInputIsOneLineWithFileAndLine) {
         {"# x\n5 block 14 0\n", "events.txt:2: column 14 is out of range [0, 13]"},
         {"-2 fail 1\n", "events.txt:1: step -2 is out of range"},
         {"5 close 1 1\n", "events.txt:1: unknown event 'close'"},
-        {"5 block 1 1\n", "events.txt:1: taut run does not apply map changes"}}) {
+        {"5 block 10 0 5 1\n", "events.txt:1: width 5 is out of range [1, 4]"},
+        {"5 unblock 1 -1\n", "events.txt:1: row -1 is out of range"}}) {
     const std::string events = write("events.txt", text);
     expect_clean_failure(taut("run --problem " + p + " --steps 20 --events " + events + outputs()), 30, says);
   }

@@ -81,7 +81,7 @@ struct FloorChecker::Impl {
   FloorCheckOptions options;
   std::vector<std::vector<Closure>> closed;
   std::vector<double> starts;              // distinct closing times
-  std::unordered_set<std::uint64_t> caught;  // (agent, cell) inside its cell when it closed
+  std::unordered_set<std::uint64_t> caught;  // (agent, closing time's index): in a cell closing then
   std::vector<std::uint8_t> reported;      // one violation an agent: its first
   std::vector<FloorViolation> out;
 
@@ -92,22 +92,30 @@ struct FloorChecker::Impl {
     out.push_back(v);
   }
 
-  // Agents whose disk is in a cell at the moment it closes, in [t0, t1].
+  // Agents whose disk is in a cell at the moment it closes, in [t0, t1]:
+  // caught by that closing time.
   void mark_caught(const std::vector<Trajectory>& window, double t0, double t1) {
-    for (double s : starts) {
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      const double s = starts[k];
       if (s < t0 || s > t1) continue;
       for (std::size_t i = 0; i < window.size(); ++i) {
-        if (window[i].empty()) continue;
+        if (window[i].empty() || caught.count(key(i, CellId(k)))) continue;
         const Vec2 p = window[i].at(s);
         const double r = radii[i];
         for (int cy = int(std::floor(p.y() - r + 0.5)); cy <= int(std::ceil(p.y() + r - 0.5)); ++cy)
           for (int cx = int(std::floor(p.x() - r + 0.5)); cx <= int(std::ceil(p.x() + r - 0.5)); ++cx) {
             if (!grid.in_bounds(cx, cy) || segment_cell_distance(p, p, cx, cy) >= r - kContactTolerance) continue;
             for (const Closure& c : closed[std::size_t(grid.id(cx, cy))])
-              if (c.from == s) caught.insert(key(i, grid.id(cx, cy)));
+              if (c.from == s) caught.insert(key(i, CellId(k)));
           }
       }
     }
+  }
+
+  // Caught by the closing at `from`: it may cross every cell closing then.
+  bool is_caught(std::size_t agent, double from) const {
+    const auto it = std::lower_bound(starts.begin(), starts.end(), from);
+    return it != starts.end() && *it == from && caught.count(key(agent, CellId(it - starts.begin()))) > 0;
   }
 
   void check_piece(std::size_t i, const Waypoint& p, const Waypoint& q) {
@@ -118,7 +126,7 @@ struct FloorChecker::Impl {
       for (int cx = std::max(0, x0); cx <= std::min(grid.width() - 1, x1); ++cx)
         for (const Closure& c : closed[std::size_t(grid.id(cx, cy))]) {
           // Caught inside when it closed: the first `leave_within` steps are its way out.
-          const bool in = caught.count(key(i, grid.id(cx, cy))) > 0;
+          const bool in = is_caught(i, c.from);
           const double from = in ? std::min(c.until, c.from + options.leave_within) : c.from;
           if (from < c.until && overlaps(p, q, r, cx, cy, from, c.until)) {
             const auto kind = in ? FloorViolation::Kind::StayedInClosed : FloorViolation::Kind::EnteredClosed;

@@ -84,4 +84,25 @@ void GridDistances::evict() {
   }
 }
 
+std::size_t GridDistances::forget(const std::vector<CellId>& changed) {
+  std::size_t dropped = 0;
+  for (auto it = cache_.begin(); it != cache_.end();) {
+    bool touched = false;
+    for (std::size_t k = 0; k < changed.size() && !touched; ++k) {
+      const int x = grid_.x_of(changed[k]), y = grid_.y_of(changed[k]);
+      for (int dy = -1; dy <= 1 && !touched; ++dy)
+        for (int dx = -1; dx <= 1 && !touched; ++dx)
+          touched = grid_.in_bounds(x + dx, y + dy) &&
+                    it->second.table[std::size_t(grid_.id(x + dx, y + dy))] != kUnreachable;
+    }
+    if (touched) {
+      it = cache_.erase(it);
+      ++dropped;
+    } else {
+      ++it;
+    }
+  }
+  return dropped;
+}
+
 }  // namespace taut

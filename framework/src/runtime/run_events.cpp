@@ -1,5 +1,6 @@
 // Floor events during a run: breakdowns (an agent stops, its task goes back
-// to the pool, it rejoins when it recovers); map changes.
+// to the pool, it rejoins when it recovers); map changes posted during the
+// run wait for the next window boundary (run_map.cpp applies them).
 #include <algorithm>
 #include <limits>
 #include <string>
@@ -45,7 +46,14 @@ Status RunLoop::apply(const FloorEvent& e, std::int64_t step) {
       return Status::success();
     case FloorEvent::Kind::Block:
     case FloorEvent::Kind::Unblock:
-      return Status::error(Code::InputError, where(e) + ": the runner does not apply map changes yet");
+      if (e.w < 1 || e.h < 1 || e.x < 0 || e.y < 0 || e.x + e.w > grid_.width() || e.y + e.h > grid_.height())
+        return Status::error(Code::InputError, where(e) + ": cells " + std::to_string(e.x) + ".." +
+                                                   std::to_string(e.x + e.w - 1) + " x " + std::to_string(e.y) +
+                                                   ".." + std::to_string(e.y + e.h - 1) + " are not all on the " +
+                                                   std::to_string(grid_.width()) + " x " +
+                                                   std::to_string(grid_.height()) + " map");
+      posted_map_.push_back(e);  // at the next window boundary
+      return Status::success();
   }
   return Status::error(Code::InternalError, where(e) + ": unknown kind");
 }

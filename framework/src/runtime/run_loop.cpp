@@ -26,12 +26,19 @@ RunLoop::RunLoop(Pipeline& pipeline, const Grid& grid, TaskSource& source, TaskA
                  const RunnerOptions& o, const std::vector<Agent>& agents, const std::vector<CellId>& starts,
                  std::uint64_t seed, RunObserver& observer, RunStats& stats, RunPlugs plugs)
     : pipeline_(pipeline), grid_(grid), source_(source), assigner_(assigner), options_(o), agents_(agents),
-      seed_(seed), observer_(observer), stats_(stats), plugs_(std::move(plugs)), n_(agents.size()), board_(n_),
-      distances_(grid, o.connectivity, std::size_t(o.table_cache_mb * 1048576.0)), parking_(grid),
+      seed_(seed), observer_(observer), stats_(stats), plugs_(std::move(plugs)), n_(agents.size()), map_(grid), board_(n_),
+      distances_(map_, o.connectivity, std::size_t(o.table_cache_mb * 1048576.0)), parking_(grid),
       pos_(starts), occupant_(grid.size(), -1), goal_(n_, kNoCell), task_goal_(n_, kNoCell), waited_(n_, 0),
       best_(n_, 0.0f), since_progress_(n_, 0), stalled_(n_, 0), escape_until_(n_, -1), next_escape_(n_, 0),
       credit_errands_(n_, 0), credit_tasks_(n_, 0), owed_(n_, 0), queue_(n_), progress_(n_, 0), cell_(starts),
-      delayed_until_(n_, 0), broken_(n_, 0), broken_until_(n_, 0), exec_(n_) {
+      delayed_until_(n_, 0), broken_(n_, 0), broken_until_(n_, 0), lanes_(pipeline.settings().lanes),
+      caught_(n_, 0), exit_path_(n_), exec_(n_) {
+  // Map changes are applied at window boundaries, breakdowns at their steps.
+  std::vector<FloorEvent> fails;
+  for (const FloorEvent& e : plugs_.events)
+    (e.kind == FloorEvent::Kind::Fail ? fails : map_events_).push_back(e);
+  plugs_.events = std::move(fails);
+  if (lanes_.needs_fit()) lanes_.fit(grid_);
   for (std::size_t i = 0; i < n_; ++i) {
     occupant_[starts[i]] = std::int32_t(i);
     radii_.push_back(agents[i].radius);
@@ -50,7 +57,7 @@ Query RunLoop::window_query(const std::vector<std::int32_t>& active, const Grid&
     q.agents.push_back(agents_[i]);
     q.starts.push_back(pos_[i]);
     CellId g = goal_[i];
-    if (!grid.free(g)) {  // its errand is held by a broken-down agent (or closed): it waits
+    if (!grid.free(g) || !reachable(pos_[i], g)) {  // held by a broken-down agent, closed or cut off: it waits
       g = pos_[i];
       stats_.blocked_waits += length;
     }
@@ -62,11 +69,13 @@ Query RunLoop::window_query(const std::vector<std::int32_t>& active, const Grid&
     if (broken_[std::size_t(owner)] || !grid.free(cell)) continue;
     q.agents.push_back(agents_[std::size_t(owner)]);
     q.starts.push_back(cell);
-    q.goals.push_back(grid.free(goal_[std::size_t(owner)]) ? goal_[std::size_t(owner)] : cell);
+    const CellId g = goal_[std::size_t(owner)];
+    q.goals.push_back(grid.free(g) && reachable(cell, g) ? g : cell);
     q.waited.push_back(0);
     q.held.push_back(1);
   }
   if (!q.any_held()) q.held.clear();
+  if (lanes_.on()) q.lanes = lanes_;
   return q;
 }
 
@@ -85,19 +94,24 @@ int RunLoop::cut(const DiscretePlan& raw, int commit, const std::vector<std::int
   return commit;
 }
 
-// The pipeline plans the agents that can move; a broken-down agent is an
-// obstacle (its cell blocked) and stays where it is.
+// The pipeline plans the agents that can move on the map as it is now; a
+// broken-down agent is an obstacle (its cell blocked) and stays where it
+// is; an agent caught on a closed cell walks out (run_map.cpp).
 PipelineResult RunLoop::plan_window(int length, const Deadline& deadline) {
+  plan_exits(length);
   std::vector<std::int32_t> active;
-  for (std::size_t i = 0; i < n_; ++i)
-    if (!broken_[i]) active.push_back(std::int32_t(i));
+  bool broken = false;
+  for (std::size_t i = 0; i < n_; ++i) {
+    broken |= broken_[i] != 0;
+    if (!broken_[i] && !caught_[i]) active.push_back(std::int32_t(i));
+  }
   const bool all = active.size() == n_;
-  if (!all) {
-    planning_grid_ = grid_;
+  if (broken) {
+    planning_grid_ = map_;
     for (std::size_t i = 0; i < n_; ++i)
       if (broken_[i]) planning_grid_.set_blocked(grid_.x_of(pos_[i]), grid_.y_of(pos_[i]), true);
   }
-  const Grid& grid = all ? grid_ : planning_grid_;
+  const Grid& grid = broken ? planning_grid_ : map_;
   PipelineResult sub;
   if (active.empty()) {
     sub.raw.configs.assign(std::size_t(length) + 1, Configuration{});
@@ -111,20 +125,23 @@ PipelineResult RunLoop::plan_window(int length, const Deadline& deadline) {
     sub.trajectories.resize(active.size());
   }
   if (all || !sub.status.ok()) return sub;
-  // Back to every agent: the broken-down ones stand still.
+  // Back to every agent: the broken-down ones stand still, the caught ones
+  // walk out.
   PipelineResult r = std::move(sub);
   const int done = r.raw.steps();
   std::vector<Configuration> configs(std::size_t(done) + 1, pos_);
   std::vector<Trajectory> trajectories(n_);
+  std::vector<std::uint8_t> inactive(n_, 1);
   for (std::size_t j = 0; j < active.size(); ++j) {
     const std::size_t i = std::size_t(active[j]);
+    inactive[i] = 0;
     for (int k = 0; k <= done; ++k) configs[std::size_t(k)][i] = r.raw.configs[std::size_t(k)][j];
     trajectories[i] = std::move(r.trajectories[j]);
   }
   for (std::size_t i = 0; i < n_; ++i)
-    if (broken_[i]) {
-      const Vec2 c = cell_centre(grid_, pos_[i]);
-      trajectories[i].waypoints = {{double(plan_time_), c.x(), c.y()}, {double(plan_time_ + done), c.x(), c.y()}};
+    if (inactive[i]) {
+      for (int k = 0; k <= done; ++k) place_inactive(i, done, configs[std::size_t(k)], std::size_t(k));
+      trajectories[i] = inactive_trajectory(i, done);
     }
   r.raw.configs = std::move(configs);
   r.trajectories = std::move(trajectories);
@@ -211,13 +228,14 @@ void RunLoop::mark_held(std::int64_t step) {
 // the deadline passed while planning (status says so).
 Status RunLoop::plan(std::int64_t step, std::int64_t steps, const Deadline& deadline, bool& stop) {
   const double cpu0 = cpu_now_ms();
+  const int every = delayed_since_plan_ && options_.replan_after_delay ? 1 : options_.replan_every;
+  const int length = int(std::min<std::int64_t>(every, steps - plan_time_));
+  apply_map_changes(step, length);
   if (need_assign_)
     if (Status st = assign(plan_time_); !st.ok()) return st;
   set_goals(plan_time_);
   mark_held(step);
-  const int every = delayed_since_plan_ && options_.replan_after_delay ? 1 : options_.replan_every;
   delayed_since_plan_ = false;
-  const int length = int(std::min<std::int64_t>(every, steps - plan_time_));
   PipelineResult r = plan_window(length, deadline);
   if (!r.status.ok()) {
     if ((r.status.code == Code::Cancelled || r.status.code == Code::Timeout) && deadline.expired()) {

@@ -2,8 +2,8 @@
 // Inside the runner: the state of one run and the steps of its loop, each in
 // its own file (run_tasks.cpp: releases and assignment; run_goals.cpp: the
 // window's goals; run_loop.cpp: planning windows in plan time;
-// run_execute.cpp: executing them in wall time; runner.cpp: the checks of
-// the inputs).
+// run_execute.cpp: executing them in wall time; run_map.cpp: map changes;
+// runner.cpp: the checks of the inputs).
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -53,6 +53,22 @@ class RunLoop {
   Status apply_events(std::int64_t step);
   Status apply(const FloorEvent& e, std::int64_t step);
   void fail(std::size_t agent, std::int32_t duration, std::int64_t step);
+  // run_map.cpp
+  // Applies the map changes due for a window of `length` steps planned at
+  // wall step `step` (see runner.hpp).
+  void apply_map_changes(std::int64_t step, int length);
+  void change_cells(const FloorEvent& e, std::int64_t from);
+  // Agents whose committed plan ends on a closed cell, and their way out
+  // over the window's `length` steps (exit_path_); stand-ins reserve the
+  // free cell each steps out to.
+  void plan_exits(int length);
+  // Agent i's path in a window of `done` steps: its exit, or standing still.
+  void place_inactive(std::size_t agent, int done, Configuration& at_k, std::size_t k) const;
+  Trajectory inactive_trajectory(std::size_t agent, int done) const;
+  bool reachable(CellId from, CellId to) const;
+  // Every one of `errands` closed, or in a region no agent stands in.
+  bool unreachable(const std::vector<CellId>& errands) const;
+  void drop_unreachable_tasks(std::int64_t step);
   // run_loop.cpp
   bool time_to_plan(std::int64_t steps) const;
   // `step`: the wall step the window is planned at.
@@ -98,6 +114,8 @@ class RunLoop {
   std::size_t n_;
   std::vector<double> radii_;
 
+  // The floor as it is now: grid_ with the closed cells blocked.
+  Grid map_;
   TaskBoard board_;
   GridDistances distances_;
   Parking parking_;
@@ -143,6 +161,24 @@ class RunLoop {
   std::vector<std::uint8_t> broken_;
   std::vector<std::int64_t> broken_until_;
   Grid planning_grid_;
+  // Map changes: the file's Block / Unblock events (sorted by step) and how
+  // far they are applied; posted ones waiting for the next window; the
+  // closed cells (free in grid_, blocked in map_), the connected regions of
+  // map_ (empty while the map never changed), the lanes fitted to grid_
+  // (kept as the map changes, so no aisle changes direction).
+  std::vector<FloorEvent> map_events_;
+  std::size_t next_map_event_ = 0;
+  std::vector<FloorEvent> posted_map_;
+  std::vector<CellId> closed_cells_;
+  std::vector<int> region_;
+  std::vector<std::uint8_t> staffed_;  // by region: some agent can get there
+  Lanes lanes_;
+  // Agents caught on closed cells (not planned by the pipeline; they walk
+  // out along exit_path_, one cell per step, over closed cells only) and
+  // the distance of each closed cell to the nearest free one (-1: none).
+  std::vector<std::uint8_t> caught_;
+  std::vector<std::vector<CellId>> exit_path_;
+  std::vector<int> exit_dist_;
   bool delayed_since_plan_ = false;
   // The executed window being made (since the last plan).
   std::int64_t exec_first_ = 0;

@@ -30,6 +30,11 @@ Status RunLoop::release(std::int64_t step) {
     for (CellId c : t.errands)
       if (!grid_.free(c)) return Status::error(Code::InputError, "task source: an errand off the free cells");
     t.release_step = step;
+    if (unreachable(t.errands)) {  // the map as it is now: reported, never served
+      ++stats_.tasks_released;
+      ++stats_.unreachable_tasks;
+      continue;
+    }
     board_.add(std::move(t));
     ++stats_.tasks_released;
     need_assign_ = true;

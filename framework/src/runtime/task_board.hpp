@@ -34,6 +34,29 @@ class TaskBoard {
   // Takes agent's task away (it broke down): what is left of it, its errands
   // not reached yet, goes back as a new unstarted task. False if it had none.
   bool drop(std::int32_t agent, Task& rest);
+  // Removes the tasks for which dead(errands not reached yet) holds, and
+  // frees their agents (appended to `freed`); returns how many.
+  template <class Dead>
+  std::size_t drop_tasks(Dead dead, std::vector<std::int32_t>& freed) {
+    std::size_t n = 0;
+    for (auto it = tasks_.begin(); it != tasks_.end();) {
+      Entry& e = it->second;
+      const std::vector<CellId> left(e.task.errands.begin() + std::ptrdiff_t(e.next), e.task.errands.end());
+      if (!dead(left)) {
+        ++it;
+        continue;
+      }
+      if (e.agent >= 0) {
+        if (task_of_[e.agent] == e.task.id) task_of_[e.agent] = -1;
+        freed.push_back(e.agent);
+      } else {
+        --unassigned_;
+      }
+      it = tasks_.erase(it);
+      ++n;
+    }
+    return n;
+  }
   // Agents whose task changed in the last apply() (to recompute goals).
   const std::vector<std::int32_t>& changed() const { return changed_; }
 

@@ -2,8 +2,9 @@
 // The validator's check of an executed run against the floor as it changed
 // (taut/core/floor_event.hpp): after a rectangle closes at step s, until it
 // reopens, no agent's disk overlaps one of its cells, except an agent whose
-// disk overlapped that cell at time s, for at most `leave_within` steps while
-// it gets out; a broken-down agent stops within `leave_within` steps (it may
+// disk overlapped a cell closing at s at time s: for at most `leave_within`
+// steps while it gets out it may cross the cells that close at s (a robot
+// in the middle of a closed aisle leaves over the aisle's cells); a broken-down agent stops within `leave_within` steps (it may
 // finish the steps it was committed to) and does not move again while it is
 // down. Exact in
 // continuous time, like the validator: a piece's sub-segment against the

@@ -32,6 +32,11 @@ class TAUT_API GridDistances {
   CellId nearest(CellId from, const std::function<bool(CellId)>& accept,
                  float max_distance = kUnreachable);
 
+  // The grid's cells `changed` (blocked or freed since): drops the tables
+  // they touch (a table reaching one of them or a neighbour); returns how
+  // many were dropped.
+  std::size_t forget(const std::vector<CellId>& changed);
+
   int connectivity() const { return connectivity_; }
   std::size_t tables_built() const { return built_; }
   std::size_t tables_reused() const { return reused_; }

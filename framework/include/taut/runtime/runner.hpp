@@ -138,6 +138,9 @@ class RunObserver {
   virtual ~RunObserver() = default;
   virtual void on_window(const ExecutedWindow&) {}
   virtual void on_step(const StepRecord&) {}
+  // A map change (Block / Unblock) as applied: `step` is the step it holds
+  // from (a posted one's: the window boundary it was applied at).
+  virtual void on_map_change(const FloorEvent&) {}
 };
 
 struct RunStats {
