@@ -15,6 +15,7 @@ taut_add_plugin(pibt8 SOURCES
   refiner.cpp
   space_time_astar.cpp
   swap.cpp
+  table_update.cpp
   LIBRARIES Threads::Threads
   INSTALL_DIR ${TAUT_PLUGIN_INSTALL_DIR})
 target_compile_options(taut_plugin_pibt8 PRIVATE -Wall -Wextra)

@@ -54,11 +54,38 @@ void DistanceCache::attach(const Grid& grid, int connectivity, const Lanes& lane
   if (attached_ && f == fingerprint_ && moves_.width() == grid.width() &&
       moves_.height() == grid.height())
     return;
+  const bool same_frame = attached_ && moves_.width() == grid.width() && moves_.height() == grid.height() &&
+                          moves_.connectivity() == connectivity;
   fingerprint_ = f;
   attached_ = true;
-  slots_.clear();
+  if (!same_frame) {
+    slots_.clear();
+    moves_ = GridMoves(grid, connectivity, lanes);
+    held_ = 0;
+    return;
+  }
+  // The same map with cells closed or reopened: the tables read the new
+  // moves from here on, and only those the change touches are updated or
+  // dropped (DistanceTable::update).
+  GridMoves old = std::move(moves_);
   moves_ = GridMoves(grid, connectivity, lanes);
-  held_ = 0;
+  std::vector<CellId> changed;
+  for (CellId c = 0; c < CellId(moves_.size()); ++c)
+    if (old.mask(c) != moves_.mask(c) || old.reverse_mask(c) != moves_.reverse_mask(c)) changed.push_back(c);
+  DistanceTable::RepairScratch scratch;
+  for (auto it = slots_.begin(); it != slots_.end();) {
+    const DistanceTable::Update u =
+        it->second.table ? it->second.table->update(changed, scratch) : DistanceTable::Update::Untouched;
+    if (u == DistanceTable::Update::Stale) {
+      it = slots_.erase(it);
+      --held_;
+      ++map_dropped_;
+      continue;
+    }
+    map_repaired_ += u == DistanceTable::Update::Repaired;
+    map_kept_ += u == DistanceTable::Update::Untouched;
+    ++it;
+  }
 }
 
 std::size_t DistanceCache::bytes() const {

@@ -30,7 +30,10 @@ unsigned available_cpus();
 class DistanceCache {
  public:
   // Forgets every table unless `moves` describes the grid the cache was built
-  // on (same size, connectivity, lanes and fingerprint of the blocked cells).
+  // on (same size, connectivity, lanes and fingerprint of the blocked cells),
+  // or the same map with cells closed or reopened (or lanes changed): then
+  // each table is kept, repaired or dropped as the change touches it
+  // (DistanceTable::update; counted in map_kept() and so on).
   void attach(const Grid& grid, int connectivity, const Lanes& lanes = {});
   const GridMoves& moves() const { return moves_; }
 
@@ -68,6 +71,10 @@ class DistanceCache {
   std::size_t resets() const { return resets_; }
 
   std::size_t tables() const { return held_; }
+  // Tables through map changes so far: untouched, repaired, dropped.
+  std::size_t map_kept() const { return map_kept_; }
+  std::size_t map_repaired() const { return map_repaired_; }
+  std::size_t map_dropped() const { return map_dropped_; }
   std::size_t bytes() const;
 
  private:
@@ -86,6 +93,7 @@ class DistanceCache {
   std::size_t held_ = 0;
   std::size_t resets_ = 0;
   bool relieved_ = false;  // the last relieve() call reset tables
+  std::size_t map_kept_ = 0, map_repaired_ = 0, map_dropped_ = 0;
 };
 
 }  // namespace taut::pibt8

@@ -105,6 +105,21 @@ class DistanceTable {
   static std::size_t fixed_bytes(const GridMoves& moves) { return TileIndex(moves.tiles()).bytes(); }
   bool wide() const { return wide_; }
   std::size_t bytes() const;
+
+  // The map changed under the table (its GridMoves now describe the new
+  // grid); `changed` are the cells whose moves in or out changed. Whether
+  // the table still holds exact values: Untouched (nothing it searched is
+  // near a change), Repaired (a complete table whose values were brought
+  // up to date where the change moved them: the cells that lost their
+  // shortest paths get new ones, the cells a new move shortens get them;
+  // the rest keeps its values), or Stale (reset() it: a search still open
+  // near a change, or a repair that would cover much of the map).
+  enum class Update { Untouched, Repaired, Stale };
+  struct RepairScratch {
+    std::vector<std::uint8_t> mark;  // by cell: 1 in the changed set, 2 queued
+    std::vector<CellId> cells;
+  };
+  Update update(const std::vector<CellId>& changed, RepairScratch& scratch);
   // Cells expanded so far (each once).
   std::size_t expanded() const { return expanded_; }
 
@@ -176,6 +191,8 @@ class DistanceTable {
   std::uint32_t heuristic(int x, int y) const;
   void push(CellId c, std::uint64_t key) const;
   void finish() const;
+  std::uint32_t value_at(CellId c) const { return final_value(moves_->slot(c)); }
+  bool set_value(CellId c, std::uint32_t v);
 
   const GridMoves* moves_;
   CellId goal_;

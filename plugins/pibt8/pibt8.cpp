@@ -170,7 +170,11 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, int connectivity,
   const Query& query = problem.query;
   const auto t0 = std::chrono::steady_clock::now();
   const Lanes& lanes = query.lanes;
+  const std::size_t repaired = cache_.map_repaired(), dropped = cache_.map_dropped();
   cache_.attach(grid, connectivity, lanes);
+  // Tables the map's changes touched (the runner closes and reopens cells).
+  stats["distance_tables_repaired"] = double(cache_.map_repaired() - repaired);
+  stats["distance_tables_dropped"] = double(cache_.map_dropped() - dropped);
   if (const CellId cut = cache_.moves().cut_off(); cut != kNoCell)
     return Status::error(Code::InputError,
                          "one_way_corridors with lane_rows = " +

@@ -191,5 +191,76 @@ TEST(MapChange, UnderDelaysTheRunStaysCollisionFreeAndNeverDeadlocks) {
   }
 }
 
+// The lowest-numbered free agent that is not busy takes each task.
+class FirstFree : public TaskAssigner {
+ public:
+  Status assign(const AssignmentView& v, std::vector<std::int32_t>& agent_of) override {
+    agent_of.assign(v.tasks.size(), -1);
+    std::vector<std::uint8_t> taken(v.busy.begin(), v.busy.end());
+    for (std::size_t j = 0; j < v.tasks.size(); ++j)
+      for (std::size_t i = 0; i < taken.size(); ++i)
+        if (!taken[i] && v.task_of[i] < 0) {
+          agent_of[j] = std::int32_t(i);
+          taken[i] = 1;
+          break;
+        }
+    return Status::success();
+  }
+};
+
+TEST(MapChange, UnderDelaysLaggingAgentsAreCutBeforeClosedCellsAndNothingDeadlocks) {
+  // 10 agents on a 21 x 8 yard with two pillars; rectangles close and reopen
+  // while delays make agents lag behind their committed steps. Nobody
+  // enters a closed cell; an agent caught inside leaves within 30 steps (its
+  // lag and its delays count).
+  const char* yard =
+      "type octile\nheight 8\nwidth 21\nmap\n"
+      ".....................\n.....................\n.....@........@......\n.....@........@......\n"
+      ".....................\n.....................\n.....................\n.....................\n";
+  std::vector<FloorEvent> events;
+  for (std::int64_t s = 8; s < 150; s += 24) {
+    events.push_back(rect(FloorEvent::Kind::Block, s, 8, 2, 3, 4));
+    events.push_back(rect(FloorEvent::Kind::Block, s + 6, 16, 0, 2, 3));
+    events.push_back(rect(FloorEvent::Kind::Unblock, s + 14, 8, 2, 3, 4));
+    events.push_back(rect(FloorEvent::Kind::Unblock, s + 20, 16, 0, 2, 3));
+  }
+  std::int64_t cut = 0, missed = 0;
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    MapTrial r;
+    static_cast<Trial&>(r) = fleet(yard, {{0, 0}, {2, 7}, {20, 0}, {20, 7}, {10, 0}, {10, 7}, {0, 4}, {20, 4}, {3, 3}, {17, 5}});
+    std::vector<Task> tasks;
+    std::uint64_t h = seed * 7919 + 1;
+    for (int j = 0; j < 120; ++j) {
+      CellId c = kNoCell;
+      while (c == kNoCell || !r.grid.free(c)) {
+        h = h * 6364136223846793005ull + 1442695040888963407ull;
+        c = CellId((h >> 33) % r.grid.size());
+      }
+      tasks.push_back({j, j / 3, {c}});
+    }
+    ScriptedSource source(tasks);
+    FirstFree assigner;
+    RandomDelays delays(seed, 0.08, 5);
+    Watched watched;
+    Runner runner(pipeline(r.grid), r.grid, source, assigner, RunnerOptions{});
+    runner.set_events(events);
+    runner.set_delays(&delays);
+    runner.set_executor(&watched);
+    r.status = runner.run(r.agents, r.starts, 160, seed, Deadline::never(), r.changes, r.stats);
+    r.rec = r.changes;
+    ASSERT_TRUE(r.status.ok()) << seed << ": " << r.status.describe();
+    EXPECT_EQ(watched.deadlocks, 0) << seed;
+    EXPECT_TRUE(r.executed_valid()) << seed;
+    EXPECT_GT(r.stats.tasks_finished, 20) << seed;
+    const auto v = r.floor(30.0);
+    EXPECT_TRUE(v.empty()) << seed << ": agent " << v[0].agent << " kind " << int(v[0].kind) << " at t=" << v[0].time << " cell " << v[0].cell.x
+                           << "," << v[0].cell.y;
+    cut += r.stats.cut_agents;
+    missed += r.stats.cuts_missed;
+  }
+  EXPECT_GT(cut, 0);  // the delays did leave committed steps to cut
+  EXPECT_LT(missed, cut);
+}
+
 }  // namespace
 }  // namespace taut

@@ -61,6 +61,7 @@ Status RunLoop::apply(const FloorEvent& e, std::int64_t step) {
 // The events due at `step`: the file's up to it, and all posted since the
 // last step. Agents whose breakdown is over rejoin.
 Status RunLoop::apply_events(std::int64_t step) {
+  skip_cut_steps();
   for (std::size_t i = 0; i < n_; ++i)
     if (broken_[i] && broken_until_[i] <= step) {
       broken_[i] = 0;

@@ -32,7 +32,7 @@ RunLoop::RunLoop(Pipeline& pipeline, const Grid& grid, TaskSource& source, TaskA
       best_(n_, 0.0f), since_progress_(n_, 0), stalled_(n_, 0), escape_until_(n_, -1), next_escape_(n_, 0),
       credit_errands_(n_, 0), credit_tasks_(n_, 0), owed_(n_, 0), queue_(n_), progress_(n_, 0), cell_(starts),
       delayed_until_(n_, 0), broken_(n_, 0), broken_until_(n_, 0), lanes_(pipeline.settings().lanes),
-      caught_(n_, 0), exit_path_(n_), exec_(n_) {
+      caught_(n_, 0), exit_path_(n_), jump_from_(n_, -1), jump_to_(n_, -1), exec_(n_) {
   // Map changes are applied at window boundaries, breakdowns at their steps.
   std::vector<FloorEvent> fails;
   for (const FloorEvent& e : plugs_.events)

@@ -66,6 +66,10 @@ class RunLoop {
   void place_inactive(std::size_t agent, int done, Configuration& at_k, std::size_t k) const;
   Trajectory inactive_trajectory(std::size_t agent, int done) const;
   bool reachable(CellId from, CellId to) const;
+  // run_cuts.cpp
+  void cut_committed(const std::vector<CellId>& newly_closed);
+  bool stop_point(std::size_t agent, std::size_t j, Vec2& at, CellId& cell) const;
+  void skip_cut_steps();
   // Every one of `errands` closed, or in a region no agent stands in.
   bool unreachable(const std::vector<CellId>& errands) const;
   void drop_unreachable_tasks(std::int64_t step);
@@ -179,6 +183,9 @@ class RunLoop {
   std::vector<std::uint8_t> caught_;
   std::vector<std::vector<CellId>> exit_path_;
   std::vector<int> exit_dist_;
+  // An agent whose committed steps were cut skips them in plan time when it
+  // gets to the first one (-1: none).
+  std::vector<std::int64_t> jump_from_, jump_to_;
   bool delayed_since_plan_ = false;
   // The executed window being made (since the last plan).
   std::int64_t exec_first_ = 0;

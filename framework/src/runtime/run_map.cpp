@@ -76,6 +76,10 @@ void RunLoop::apply_map_changes(std::int64_t step, int length) {
     if (grid_.free(c) && !map_.free(c)) closed_cells_.push_back(c);
   }
   if (cells.empty()) return;
+  std::vector<CellId> shut;
+  for (CellId c : cells)
+    if (!map_.free(c)) shut.push_back(c);
+  cut_committed(shut);
   region_ = connected_components(map_, 8);
   stats_.tables_rebuilt += std::int64_t(distances_.forget(cells));
   drop_unreachable_tasks(step);

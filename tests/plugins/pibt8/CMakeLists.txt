@@ -21,7 +21,8 @@ taut_add_test(pibt8_test
     ${CMAKE_CURRENT_SOURCE_DIR}/pibt8_registry_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/refiner_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/straight_order_test.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/swap_test.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/swap_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/table_update_test.cpp)
 target_include_directories(pibt8_test PRIVATE ${_pibt8_dir})
 
 # Speed: PIBT steps and LaCAM at 1,000 agents, distance tables per goal.

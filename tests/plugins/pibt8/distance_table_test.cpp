@@ -254,7 +254,9 @@ TEST(Pibt8DistanceCache, TablesAreReusedAcrossCallsAndRebuiltForANewGrid) {
   EXPECT_EQ(stats.at("distance_tables_reused"), double(30 - fresh));
   expect_valid_plan(g, next, plan, 8);
 
-  // The same size with one more obstacle is another grid: every table anew.
+  // The same map with one more obstacle: only the tables whose search came
+  // near it are searched anew, the others are kept (table_update_test.cpp
+  // checks that what is kept is exact).
   taut::Grid changed = g;
   for (taut::CellId c = 0; c < taut::CellId(g.size()); ++c) {
     const bool used = std::find(next.starts.begin(), next.starts.end(), c) != next.starts.end() ||
@@ -265,7 +267,9 @@ TEST(Pibt8DistanceCache, TablesAreReusedAcrossCallsAndRebuiltForANewGrid) {
     }
   }
   ASSERT_TRUE(gen.generate({changed, next}, plan, taut::Deadline::never(), stats).ok());
-  EXPECT_EQ(stats.at("distance_tables"), 30);
+  EXPECT_LE(stats.at("distance_tables"), stats.at("distance_tables_dropped"));
+  EXPECT_LT(stats.at("distance_tables"), 30);
+  EXPECT_EQ(stats.at("distance_tables") + stats.at("distance_tables_reused"), 30);
   expect_valid_plan(changed, next, plan, 8);
 }
 

@@ -161,6 +161,8 @@ struct RunStats {
   std::int64_t tables_rebuilt = 0;       // the runner's distance tables rebuilt after map changes
   std::int64_t blocked_waits = 0;        // agent-steps waiting for a blocked errand
   std::int64_t unreachable_tasks = 0;    // tasks dropped: every errand unreachable
+  std::int64_t cut_agents = 0;           // agents whose committed steps a closure cut
+  std::int64_t cuts_missed = 0;          // cuts not made: the agent was on a smoothed segment
   double planning_ms = 0.0;
   double cpu_ms = 0.0;  // process CPU time of the windows, runner included
   Stats stage_ms;      // per stage id, summed over windows
