@@ -145,6 +145,8 @@ Stats RunReport::summary(const RunStats& s, std::size_t agents) const {
   out["map_changes"] = double(s.map_changes);
   out["tables_rebuilt"] = double(s.tables_rebuilt);
   out["unreachable_tasks"] = double(s.unreachable_tasks);
+  out["cut_agents"] = double(s.cut_agents);
+  out["cuts_missed"] = double(s.cuts_missed);
   out["idle_without_task_fraction"] = totals_.starved_fraction();
   // No collapse: tasks per step over the last 500 steps against the best
   // 500-step window.
@@ -195,7 +197,8 @@ std::string RunReport::text(const Stats& m, const RunStats& s) const {
   if (s.map_changes > 0 || s.unreachable_tasks > 0)
     os << "map: " << s.map_changes << " changes applied, " << s.tables_rebuilt << " distance tables rebuilt, "
        << s.blocked_waits << " agent-steps waiting on a blocked errand, " << s.unreachable_tasks
-       << " tasks dropped (every errand left closed or cut off)\n";
+       << " tasks dropped (every errand left closed or cut off), " << s.cut_agents
+       << " agents' committed steps cut (" << s.cuts_missed << " could not be)\n";
   // Throughput capped by the task stream, not by the planner.
   if (m.at("idle_without_task_fraction") >= kTasksLimitFraction)
     os << "tasks were the limit: " << 100.0 * m.at("idle_without_task_fraction")

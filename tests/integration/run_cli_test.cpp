@@ -475,6 +475,22 @@ TEST_F(RunFloorCli, ABreakdownRunValidatesAgainstItsEventsAndAMovingAgentDoesNot
   EXPECT_NE(bad.output.find("moves while broken down"), std::string::npos) << bad.output;
 }
 
+TEST_F(RunFloorCli, AClosedAreaIsKeptByTheExecutedRunAndAPlainRunEntersIt) {
+  const std::string p = problem("6\n0\n2\n4\n28\n31\n42\n", "4\n6,56\n10,62\n29,13\n48,3\n", "\"teamSize\": 6,\n");
+  const std::string events = write("events.txt", "# the middle columns close, then reopen\n5 block 6 0 3 6\n40 unblock 6 0 3 6\n");
+  const CliRun r = taut("run --problem " + p + " --steps 80 --events " + events + " --out " + tmp("run.json") +
+                        " --delay-prob 0.05");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("map: 2 changes applied"), std::string::npos) << r.output;
+  const CliRun v = taut("validate " + tmp("run.json") + " --events " + events);
+  EXPECT_EQ(v.code, 0) << v.output;
+  const CliRun plain = taut("run --problem " + p + " --steps 80 --out " + tmp("plain.json"));
+  ASSERT_EQ(plain.code, 0) << plain.output;
+  const CliRun bad = taut("validate " + tmp("plain.json") + " --events " + events);
+  EXPECT_EQ(bad.code, 11) << bad.output;
+  EXPECT_NE(bad.output.find("enters closed cell"), std::string::npos) << bad.output;
+}
+
 TEST_F(RunFloorCli, BadFloorInputIsOneLineWithFileAndLine) {
   const std::string p = problem("6\n0\n2\n4\n28\n31\n42\n", "4\n6,56\n10,62\n29,13\n48,3\n", "\"teamSize\": 6,\n");
   for (const auto& [text, says] :

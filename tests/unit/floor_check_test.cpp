@@ -75,6 +75,18 @@ TEST(FloorCheck, AnAgentCaughtInsideMustLeaveInTime) {
   EXPECT_TRUE(check_floor(kGrid, {tr}, kRadius, {block(2, 4, 1)}, patient).empty());
 }
 
+TEST(FloorCheck, ACaughtAgentMayCrossTheCellsClosingWithItsOwnButNoLaterOnes) {
+  // Column 4, rows 0..3, closes at 1 with the agent on (4, 1): it leaves
+  // down the column, over (4, 2) and (4, 3), into row 3's (5, 3).
+  const auto out = through({{4, 1}, {4, 1}, {4, 2}, {4, 3}, {5, 3}, {6, 3}});
+  EXPECT_TRUE(check_floor(kGrid, {out}, kRadius, {block(1, 4, 0, 1, 4)}).empty());
+  // (4, 3) closing later (at 2, after the agent was caught) is entered.
+  const auto v = check_floor(kGrid, {out}, kRadius, {block(1, 4, 0, 1, 3), block(2, 4, 3)});
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].kind, FloorViolation::Kind::EnteredClosed);
+  EXPECT_EQ(v[0].cell, (Cell{4, 3}));
+}
+
 TEST(FloorCheck, ABrokenDownAgentMustNotMove) {
   const auto tr = through({{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}});
   FloorEvent fail;

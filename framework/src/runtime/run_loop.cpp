@@ -275,6 +275,9 @@ Status RunLoop::run(std::int64_t steps, const Deadline& deadline) {
   if (Status st = emit_window(step); !st.ok()) return st;
   stats_.runner_tables_built = std::int64_t(distances_.tables_built());
   stats_.runner_tables_reused = std::int64_t(distances_.tables_reused());
+  for (const char* k : {"distance_tables_repaired", "distance_tables_dropped"})
+    if (auto it = stats_.stage_totals.find(k); it != stats_.stage_totals.end())
+      stats_.tables_rebuilt += std::int64_t(it->second);
   return status;
 }
 

@@ -30,8 +30,43 @@
 // then stands, an obstacle, on the cell where they end (its cell is blocked
 // in the grid the pipeline plans on) until it recovers; the errands of its
 // task not reached yet go back to the pool as a task. Agents whose errand a
-// broken-down agent holds wait for it (blocked_waits). Map changes (Block,
-// Unblock) are refused with InputError: the runner does not apply them yet.
+// broken-down agent holds wait for it (blocked_waits).
+//
+// Map changes (Block, Unblock; run_map.cpp, run_cuts.cpp). The runner keeps
+// the floor as it is now (the grid with the closed cells blocked); every
+// stage plans on it, so closed cells are walls for PiBT-8's moves and disk
+// rule, the smoother's and SIPP's obstacle checks and the window validator.
+// Changes are applied at window boundaries: a block from the events file at
+// step S at the boundary whose window reaches S (so every window planned to
+// run at S or later avoids it), an unblock at the first boundary at or after
+// S (cells reopen at S or later, never earlier), and an event posted while
+// the runner runs at the next boundary, from that boundary's step on (the
+// observer's on_map_change says which; a posted event's own step is not
+// used). When cells close:
+//   - committed steps not executed yet that would take an agent's disk onto
+//     a closed cell are cut: the agent stops on the last cell centre before
+//     them and, in plan time, skips them once there (the executor sees them
+//     done, so whoever waits for them is released); committed steps of
+//     others that come within reach of that spot later, or that the
+//     executor would run together with a cut step, are cut the same way;
+//   - an agent whose committed plan ends on a closed cell is not planned by
+//     the pipeline: it walks out, one orthogonal step per step over closed
+//     cells (which nobody else's disk touches) to the nearest free cell, held
+//     free for it by a stand-in in the window's query;
+//   - an agent whose errand is closed or cut off waits where it is
+//     (blocked_waits); a task whose every errand left is closed or cut off
+//     from every agent is dropped (unreachable_tasks, one warning line);
+//   - only the distance tables the change touches are rebuilt (the runner's
+//     and the generator's; tables_rebuilt); the lanes are fitted once, to
+//     the map at the start, so no aisle changes direction.
+// The guarantee, checked by `taut validate RUN --events FILE --leave-within
+// N` (taut/core/floor_check.hpp): from the step a change holds from, no
+// agent's disk overlaps a closed cell, except an agent whose disk overlaps a
+// cell closing at that step: it may cross the cells closing with it while it
+// leaves, and is off them within N steps (its walk out, plus, under delays,
+// its lag behind the plan and its delays). One exception under delays: an
+// agent lagging on a smoothed segment that reaches a closed cell before its
+// next cell centre cannot be stopped and finishes the segment (cuts_missed).
 //
 // What is observed, written, validated and counted is what was executed:
 // executed windows (the wall steps between two plans) pass the exact
@@ -158,7 +193,7 @@ struct RunStats {
   std::int64_t dependency_waits = 0;     // agent-steps held by the executor (with steps left)
   std::int64_t breakdowns = 0;
   std::int64_t map_changes = 0;
-  std::int64_t tables_rebuilt = 0;       // the runner's distance tables rebuilt after map changes
+  std::int64_t tables_rebuilt = 0;       // distance tables rebuilt or repaired after map changes (runner's + generator's)
   std::int64_t blocked_waits = 0;        // agent-steps waiting for a blocked errand
   std::int64_t unreachable_tasks = 0;    // tasks dropped: every errand unreachable
   std::int64_t cut_agents = 0;           // agents whose committed steps a closure cut
@@ -182,8 +217,9 @@ class TAUT_API Runner {
   void set_executor(Executor* executor);
   // Floor events, applied at their steps.
   void set_events(std::vector<FloorEvent> events);
-  // A floor event sent while the runner runs (from any thread): applied at
-  // the next step boundary.
+  // A floor event sent while the runner runs (from any thread): a breakdown
+  // is applied at the next step boundary, a map change at the next window
+  // boundary (see above).
   void post(const FloorEvent& e);
 
   // Runs `steps` wall steps from `starts` (one distinct free cell per agent;
