@@ -56,7 +56,9 @@ DistanceTable::Update DistanceTable::update(const std::vector<CellId>& changed, 
   std::vector<CellId>& cells = scratch.cells;
   mark.assign(moves.size(), 0);
   cells.clear();
-  const std::size_t limit = moves.size() / 4;
+  // A repair pays while it covers a small part of the map; past that a
+  // fresh search (fast, bucketed) is cheaper.
+  const std::size_t limit = moves.size() / 32;
   bool any = false;
   // Raise.
   Heap heap;
@@ -117,7 +119,7 @@ DistanceTable::Update DistanceTable::update(const std::vector<CellId>& changed, 
     if (du >= d(u)) continue;
     if (!set_value(u, du)) return Update::Stale;
     any = true;
-    if (++lowered > 2 * limit) return Update::Stale;
+    if (++lowered > limit) return Update::Stale;
     for (std::uint32_t bits = std::uint32_t(moves.reverse_mask(u)) >> 1; bits; bits &= bits - 1) {
       const int m = std::countr_zero(bits) + 1;
       const CellId p = moves.target(u, m);

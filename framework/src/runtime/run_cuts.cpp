@@ -113,13 +113,16 @@ void RunLoop::cut_committed(const std::vector<CellId>& newly_closed) {
   };
   for (std::size_t i = 0; i < n_; ++i) {
     if (queue_[i].empty()) continue;
-    // Already on a closed cell: caught, it goes on and leaves.
-    if (onto({exec_[i].waypoints.back()}, radii_[i], closed, grid_)) continue;
-    for (std::size_t k = 0; k < queue_[i].size(); ++k)
-      if (onto(queue_[i][k].piece, radii_[i], closed, grid_)) {
+    // On a closed cell already: it goes on while it leaves, and is cut
+    // before it comes back.
+    bool on = onto({exec_[i].waypoints.back()}, radii_[i], closed, grid_);
+    for (std::size_t k = 0; k < queue_[i].size(); ++k) {
+      if (!on && onto(queue_[i][k].piece, radii_[i], closed, grid_)) {
         cut_before(i, k);
         break;
       }
+      on = on && onto({queue_[i][k].piece.back()}, radii_[i], closed, grid_);
+    }
   }
   while (!work.empty()) {
     const std::size_t i = work.back();

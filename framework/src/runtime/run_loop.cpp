@@ -38,6 +38,7 @@ RunLoop::RunLoop(Pipeline& pipeline, const Grid& grid, TaskSource& source, TaskA
   for (const FloorEvent& e : plugs_.events)
     (e.kind == FloorEvent::Kind::Fail ? fails : map_events_).push_back(e);
   plugs_.events = std::move(fails);
+  map_done_.assign(map_events_.size(), 0);
   if (lanes_.needs_fit()) lanes_.fit(grid_);
   for (std::size_t i = 0; i < n_; ++i) {
     occupant_[starts[i]] = std::int32_t(i);

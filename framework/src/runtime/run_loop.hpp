@@ -172,6 +172,7 @@ class RunLoop {
   // (kept as the map changes, so no aisle changes direction).
   std::vector<FloorEvent> map_events_;
   std::size_t next_map_event_ = 0;
+  std::vector<std::uint8_t> map_done_;  // by map_events_: applied
   std::vector<FloorEvent> posted_map_;
   std::vector<CellId> closed_cells_;
   std::vector<int> region_;
@@ -181,6 +182,7 @@ class RunLoop {
   // out along exit_path_, one cell per step, over closed cells only) and
   // the distance of each closed cell to the nearest free one (-1: none).
   std::vector<std::uint8_t> caught_;
+  bool had_caught_ = false;
   std::vector<std::vector<CellId>> exit_path_;
   std::vector<int> exit_dist_;
   // An agent whose committed steps were cut skips them in plan time when it

@@ -47,11 +47,17 @@ void RunLoop::change_cells(const FloorEvent& e, std::int64_t from) {
   observer_.on_map_change(applied);
 }
 
+static bool overlap(const FloorEvent& a, const FloorEvent& b) {
+  return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+}
+
 // File events: a block at step S is applied at the boundary whose window
 // reaches S (plan time + length >= S: the window is planned on the closed
 // map, and so is every later one), an unblock at the first boundary at or
-// after S (plan time >= S), both in file order. Posted events at this
-// boundary, from wall step `step` on.
+// after S (plan time >= S); a due event waits for an earlier one of the
+// file not due yet only where their cells overlap (so the file's order
+// holds for every cell). Posted events at this boundary, from wall step
+// `step` on.
 void RunLoop::apply_map_changes(std::int64_t step, int length) {
   const Grid before = map_events_.empty() && posted_map_.empty() ? Grid{} : map_;
   bool changed = false;
@@ -60,14 +66,23 @@ void RunLoop::apply_map_changes(std::int64_t step, int length) {
     changed = true;
   }
   posted_map_.clear();
-  while (next_map_event_ < map_events_.size()) {
-    const FloorEvent& e = map_events_[next_map_event_];
+  std::vector<const FloorEvent*> waiting;  // earlier events not due yet
+  for (std::size_t k = next_map_event_; k < map_events_.size(); ++k) {
+    const FloorEvent& e = map_events_[k];
+    if (map_done_[k]) continue;
+    if (e.step > plan_time_ + length) break;  // sorted by step: nothing later is due
     const std::int64_t due = e.kind == FloorEvent::Kind::Block ? plan_time_ + length : plan_time_;
-    if (e.step > due) break;
+    bool held = e.step > due;
+    for (const FloorEvent* w : waiting) held = held || overlap(*w, e);
+    if (held) {
+      waiting.push_back(&e);
+      continue;
+    }
     change_cells(e, e.step);
     changed = true;
-    ++next_map_event_;
+    map_done_[k] = 1;
   }
+  while (next_map_event_ < map_events_.size() && map_done_[next_map_event_]) ++next_map_event_;
   if (!changed) return;
   std::vector<CellId> cells;  // whose state changed
   closed_cells_.clear();
@@ -116,13 +131,16 @@ void RunLoop::drop_unreachable_tasks(std::int64_t step) {
 
 void RunLoop::plan_exits(int length) {
   caught_.assign(n_, 0);
-  if (closed_cells_.empty()) return;
+  if (closed_cells_.empty() && !had_caught_) return;
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < n_; ++i)
     if (!broken_[i] && !map_.free(pos_[i])) {
       caught_[i] = 1;
       order.push_back(i);
     }
+  // Who is caught takes no new task; once out, it may (assign() again).
+  if (!order.empty() || had_caught_) need_assign_ = true;
+  had_caught_ = !order.empty();
   if (order.empty()) return;
   auto closed = [&](int x, int y) { return grid_.free(x, y) && map_.blocked(x, y); };
   // Steps to the nearest free cell over closed cells (orthogonal moves).

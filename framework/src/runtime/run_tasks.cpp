@@ -50,11 +50,19 @@ Status RunLoop::assign(std::int64_t step) {
   view.task_of.assign(n_, -1);
   view.busy.assign(n_, 0);
   board_.unstarted(view.tasks, view.agent_of);
+  // A task not started whose first errand is closed, or whose agent stands
+  // on a closed cell, is offered as unassigned (nobody waits on it; nobody
+  // searches for an agent the open floor cannot reach).
+  const auto closed = [&](CellId c) { return !closed_cells_.empty() && !map_.free(c); };
+  for (std::size_t j = 0; j < view.tasks.size(); ++j)
+    if (view.agent_of[j] >= 0 && (closed(view.tasks[j]->errands.front()) || closed(pos_[view.agent_of[j]])))
+      view.agent_of[j] = -1;
   for (std::size_t j = 0; j < view.tasks.size(); ++j)
     if (view.agent_of[j] >= 0) view.task_of[view.agent_of[j]] = std::int32_t(j);
   view.goals.assign(n_, kNoCell);
   for (std::size_t i = 0; i < n_; ++i) {
-    view.busy[i] = board_.busy(std::int32_t(i)) || broken_[i];  // a broken-down agent takes no task
+    // A broken-down agent, or one on a closed cell, takes no new task.
+    view.busy[i] = board_.busy(std::int32_t(i)) || broken_[i] || closed(pos_[i]);
     view.goals[i] = board_.goal(std::int32_t(i));
   }
   view.nearest_agent = [&](CellId cell, const std::function<bool(std::int32_t)>& eligible,
@@ -76,6 +84,9 @@ Status RunLoop::assign(std::int64_t step) {
   if (!st.ok()) return st;
   if (agent_of.size() != view.tasks.size())
     return Status::error(Code::PluginError, "task assigner returned a wrong-sized assignment");
+  if (agent_of.size() == view.tasks.size())
+    for (std::size_t j = 0; j < view.tasks.size(); ++j)
+      if (closed(view.tasks[j]->errands.front())) agent_of[j] = -1;  // waits in the pool until it reopens
   std::vector<std::uint8_t> taken(n_, 0);
   for (std::int32_t a : agent_of) {
     if (a < -1 || a >= std::int32_t(n_) || (a >= 0 && (view.busy[a] || taken[a])))

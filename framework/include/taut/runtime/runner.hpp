@@ -39,7 +39,8 @@
 // Changes are applied at window boundaries: a block from the events file at
 // step S at the boundary whose window reaches S (so every window planned to
 // run at S or later avoids it), an unblock at the first boundary at or after
-// S (cells reopen at S or later, never earlier), and an event posted while
+// S (cells reopen at S or later, never earlier), each after the file's
+// earlier events on the same cells, and an event posted while
 // the runner runs at the next boundary, from that boundary's step on (the
 // observer's on_map_change says which; a posted event's own step is not
 // used). When cells close:
@@ -53,9 +54,12 @@
 //     the pipeline: it walks out, one orthogonal step per step over closed
 //     cells (which nobody else's disk touches) to the nearest free cell, held
 //     free for it by a stand-in in the window's query;
-//   - an agent whose errand is closed or cut off waits where it is
-//     (blocked_waits); a task whose every errand left is closed or cut off
-//     from every agent is dropped (unreachable_tasks, one warning line);
+//   - a task not started whose first errand is closed is not assigned (it
+//     waits in the pool for the cells to reopen); an agent on a closed cell
+//     takes no new task; an agent whose next errand is closed or cut off
+//     waits where it is (blocked_waits); a task whose every errand left is
+//     closed or cut off from every agent is dropped (unreachable_tasks, one
+//     warning line), and so is one released so;
 //   - only the distance tables the change touches are rebuilt (the runner's
 //     and the generator's; tables_rebuilt); the lanes are fitted once, to
 //     the map at the start, so no aisle changes direction.
