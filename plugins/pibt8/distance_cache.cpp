@@ -76,7 +76,17 @@ void DistanceCache::attach(const Grid& grid, int connectivity, const Lanes& lane
   for (auto it = slots_.begin(); it != slots_.end();) {
     const DistanceTable::Update u =
         it->second.table ? it->second.table->update(changed, scratch) : DistanceTable::Update::Untouched;
+    const bool many = changed.size() > DistanceTable::kRepairCells;
+    if (u == DistanceTable::Update::Stale && many && it->second.table->is_complete() &&
+        moves_.mask(it->first) != 0) {
+      stale_ += !it->second.stale;
+      it->second.stale = true;
+      just_changed_ = true;
+      ++it;
+      continue;
+    }
     if (u == DistanceTable::Update::Stale) {
+      stale_ -= it->second.stale;
       it = slots_.erase(it);
       --held_;
       ++map_dropped_;
@@ -118,6 +128,31 @@ bool DistanceCache::reserve(const std::vector<CellId>& goals, std::size_t budget
   if (needed > budget_bytes) return false;
   evict(budget_bytes - (needed - kept));
   return true;
+}
+
+std::size_t DistanceCache::refresh_stale(const std::vector<CellId>& goals, const std::vector<CellId>& starts,
+                                         std::size_t budget) {
+  if (stale_ == 0) return 0;
+  // The query right after the change pays for the change already: only the
+  // tables it cannot do without.
+  if (just_changed_) budget = 0;
+  just_changed_ = false;
+  std::size_t dropped = 0;
+  auto drop = [&](CellId g) {
+    const auto it = slots_.find(g);
+    if (it == slots_.end() || !it->second.stale) return;
+    slots_.erase(it);
+    --held_;
+    --stale_;
+    ++dropped;
+    ++map_dropped_;
+  };
+  for (std::size_t i = 0; i < goals.size(); ++i) {  // a start it does not reach: at once
+    const auto it = slots_.find(goals[i]);
+    if (it != slots_.end() && it->second.stale && !it->second.table->reachable(starts[i])) drop(goals[i]);
+  }
+  for (std::size_t i = 0; i < goals.size() && dropped < budget; ++i) drop(goals[i]);
+  return dropped;
 }
 
 const DistanceTable& DistanceCache::get(CellId goal, bool& built) {

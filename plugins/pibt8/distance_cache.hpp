@@ -71,6 +71,16 @@ class DistanceCache {
   std::size_t resets() const { return resets_; }
 
   std::size_t tables() const { return held_; }
+  // A change of many cells (aisles closing) would have every table it
+  // reaches searched again at once: those are kept stale instead (PIBT
+  // ranks moves by them; the moves come from the new map, so plans stay
+  // legal) and searched again over the next queries, at most `budget` a
+  // query (none in the query right after the change), the tables whose
+  // agents' starts they do not reach first, whatever the budget. Call
+  // after begin_query(); returns how many were dropped to be searched anew.
+  std::size_t refresh_stale(const std::vector<CellId>& goals, const std::vector<CellId>& starts,
+                            std::size_t budget);
+  std::size_t stale() const { return stale_; }
   // Tables through map changes so far: untouched, repaired, dropped.
   std::size_t map_kept() const { return map_kept_; }
   std::size_t map_repaired() const { return map_repaired_; }
@@ -81,6 +91,7 @@ class DistanceCache {
   struct Slot {
     std::unique_ptr<DistanceTable> table;
     std::uint64_t last_used = 0;
+    bool stale = false;  // exact for the map before a change: searched again soon
   };
   std::uint64_t fingerprint_ = 0;
   bool attached_ = false;
@@ -94,6 +105,8 @@ class DistanceCache {
   std::size_t resets_ = 0;
   bool relieved_ = false;  // the last relieve() call reset tables
   std::size_t map_kept_ = 0, map_repaired_ = 0, map_dropped_ = 0;
+  std::size_t stale_ = 0;
+  bool just_changed_ = false;  // the last attach() marked tables stale
 };
 
 }  // namespace taut::pibt8

@@ -113,8 +113,10 @@ class DistanceTable {
   // up to date where the change moved them: the cells that lost their
   // shortest paths get new ones, the cells a new move shortens get them;
   // the rest keeps its values), or Stale (reset() it: a search still open
-  // near a change, or a repair that would cover much of the map).
+  // near a change, a change of more than a few hundred cells that reaches
+  // it, or a repair that would cover much of the map).
   enum class Update { Untouched, Repaired, Stale };
+  static constexpr std::size_t kRepairCells = 256;  // repaired only for changes of at most this many cells
   struct RepairScratch {
     std::vector<std::uint8_t> mark;  // by cell: 1 in the changed set, 2 queued
     std::vector<CellId> cells;

@@ -162,6 +162,12 @@ std::int64_t Pibt8Generator::step_cap(const Grid& grid, double longest_distance)
          4 * std::int64_t(std::ceil(longest_distance));
 }
 
+namespace {
+// Stale tables (DistanceCache::refresh_stale) searched again per query: a
+// few hundred milliseconds of eager tables on a 500 x 140 map.
+constexpr std::size_t kStaleTablesPerQuery = 512;
+}  // namespace
+
 Status Pibt8Generator::fetch_tables(const Problem& problem, int connectivity,
                                     const Deadline& deadline,
                                     std::vector<const DistanceTable*>& tables, double& longest,
@@ -184,6 +190,9 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, int connectivity,
                              " cannot reach, or be reached from, the rest of its region "
                              "(a one-wide dead end, or lanes out of step with the aisles)");
   cache_.begin_query();
+  const std::size_t refreshed = cache_.refresh_stale(query.goals, query.starts, kStaleTablesPerQuery);
+  stats["distance_tables_dropped"] += double(refreshed);
+  stats["distance_tables_stale"] = double(cache_.stale());
   // Refuse up front only what cannot fit: the tables kept, plus what a new
   // table holds before it searches (eager tables: all they will hold).
   const std::size_t budget = table_budget();

@@ -52,6 +52,13 @@ DistanceTable::Update DistanceTable::update(const std::vector<CellId>& changed, 
   }
   if (moves.mask(goal_) == 0) return Update::Stale;  // the goal closed
   const auto d = [&](CellId c) { return value_at(c); };
+  // A change of many cells (aisles closing) moves much of any table it
+  // reaches: a fresh search is cheaper than a repair there.
+  if (changed.size() > kRepairCells) {
+    for (CellId c : changed)
+      if (d(c) != kUnreachable) return Update::Stale;
+    return Update::Untouched;
+  }
   std::vector<std::uint8_t>& mark = scratch.mark;
   std::vector<CellId>& cells = scratch.cells;
   mark.assign(moves.size(), 0);

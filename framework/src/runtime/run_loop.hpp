@@ -177,6 +177,12 @@ class RunLoop {
   std::vector<CellId> closed_cells_;
   std::vector<int> region_;
   std::vector<std::uint8_t> staffed_;  // by region: some agent can get there
+  // Cells reopened lately (until plan time reopened_until_): tasks on them
+  // are assigned at most kReopenedPerWindow a window.
+  static constexpr std::int64_t kReopenedFor = 100;
+  static constexpr int kReopenedPerWindow = 256;
+  std::vector<std::uint8_t> reopened_;
+  std::int64_t reopened_until_ = 0;
   Lanes lanes_;
   // Agents caught on closed cells (not planned by the pipeline; they walk
   // out along exit_path_, one cell per step, over closed cells only) and

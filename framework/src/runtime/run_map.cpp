@@ -42,6 +42,11 @@ void RunLoop::change_cells(const FloorEvent& e, std::int64_t from) {
   for (int y = e.y; y < e.y + e.h; ++y)
     for (int x = e.x; x < e.x + e.w; ++x) {
       if (grid_.blocked(x, y)) continue;  // a wall for good
+      if (e.kind == FloorEvent::Kind::Unblock && map_.blocked(x, y)) {
+        if (reopened_.empty()) reopened_.assign(grid_.size(), 0);
+        reopened_[std::size_t(grid_.id(x, y))] = 1;
+        reopened_until_ = plan_time_ + kReopenedFor;
+      }
       map_.set_blocked(x, y, e.kind == FloorEvent::Kind::Block);
     }
   observer_.on_map_change(applied);
@@ -143,12 +148,17 @@ void RunLoop::plan_exits(int length) {
   had_caught_ = !order.empty();
   if (order.empty()) return;
   auto closed = [&](int x, int y) { return grid_.free(x, y) && map_.blocked(x, y); };
-  // Steps to the nearest free cell over closed cells (orthogonal moves).
+  // Free cells nobody holds or is reserved: where a caught agent may step out.
+  std::vector<std::uint8_t> busy(grid_.size(), 0), here(grid_.size(), 0), target(grid_.size(), 0);
+  for (std::size_t i = 0; i < n_; ++i) busy[std::size_t(pos_[i])] = 1;
+  for (const auto& [c, owner] : reserved_) busy[std::size_t(c)] = 1;
+  // Steps over closed cells (orthogonal moves) to the nearest such cell.
   exit_dist_.assign(grid_.size(), -1);
   std::deque<CellId> open;
   for (CellId c : closed_cells_)
     for (const auto& [dx, dy] : kSides)
-      if (map_.free(grid_.x_of(c) + dx, grid_.y_of(c) + dy)) {
+      if (map_.free(grid_.x_of(c) + dx, grid_.y_of(c) + dy) &&
+          !busy[std::size_t(grid_.id(grid_.x_of(c) + dx, grid_.y_of(c) + dy))]) {
         exit_dist_[std::size_t(c)] = 1;
         open.push_back(c);
         break;
@@ -165,10 +175,6 @@ void RunLoop::plan_exits(int length) {
   }
   auto dist = [&](CellId c) { return exit_dist_[std::size_t(c)] < 0 ? 1 << 30 : exit_dist_[std::size_t(c)]; };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return dist(pos_[a]) < dist(pos_[b]); });
-  // Free cells nobody holds or is reserved: where a caught agent may step out.
-  std::vector<std::uint8_t> busy(grid_.size(), 0), here(grid_.size(), 0), target(grid_.size(), 0);
-  for (std::size_t i = 0; i < n_; ++i) busy[std::size_t(pos_[i])] = 1;
-  for (const auto& [c, owner] : reserved_) busy[std::size_t(c)] = 1;
   std::vector<CellId> cur(n_, kNoCell);
   for (std::size_t i : order) {
     cur[i] = pos_[i];

@@ -84,9 +84,18 @@ Status RunLoop::assign(std::int64_t step) {
   if (!st.ok()) return st;
   if (agent_of.size() != view.tasks.size())
     return Status::error(Code::PluginError, "task assigner returned a wrong-sized assignment");
+  // Tasks whose first errand reopened a moment ago go out a few hundred a
+  // window: each new errand cell costs the generator a distance table.
+  if (!reopened_.empty() && step >= reopened_until_) reopened_.clear();
+  int fresh = 0;
   if (agent_of.size() == view.tasks.size())
-    for (std::size_t j = 0; j < view.tasks.size(); ++j)
-      if (closed(view.tasks[j]->errands.front())) agent_of[j] = -1;  // waits in the pool until it reopens
+    for (std::size_t j = 0; j < view.tasks.size(); ++j) {
+      const CellId first = view.tasks[j]->errands.front();
+      if (closed(first)) agent_of[j] = -1;  // waits in the pool until it reopens
+      const bool newly = agent_of[j] >= 0 && view.agent_of[j] < 0;  // a first assignment
+      if (newly && !reopened_.empty() && reopened_[std::size_t(first)] && ++fresh > kReopenedPerWindow)
+        agent_of[j] = -1;
+    }
   std::vector<std::uint8_t> taken(n_, 0);
   for (std::int32_t a : agent_of) {
     if (a < -1 || a >= std::int32_t(n_) || (a >= 0 && (view.busy[a] || taken[a])))

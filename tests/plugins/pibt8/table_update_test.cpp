@@ -4,6 +4,7 @@
 // lazy table whose search never came near the change is kept as it is.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "distance_cache.hpp"
@@ -112,6 +113,49 @@ TEST(Pibt8TableUpdate, ALazyTableThatNeverSearchedNearTheChangeIsKept) {
   EXPECT_EQ(cache.map_dropped(), 0u);
   cache.get(goal, built);
   EXPECT_FALSE(built);
+}
+
+TEST(Pibt8TableUpdate, AChangeOfManyCellsKeepsTablesStaleAndSearchesThemAgainABudgetAQuery) {
+  const Grid& g = warehouse();
+  const std::vector<CellId> cells = free_cells(g);
+  DistanceCache cache;
+  cache.attach(g, 8);
+  std::vector<CellId> goals, starts;
+  std::mt19937 rng(3);
+  for (int k = 0; k < 6; ++k) {
+    goals.push_back(cells[rng() % cells.size()]);
+    starts.push_back(cells[rng() % cells.size()]);
+  }
+  for (CellId goal : goals) {
+    bool built = false;
+    cache.get(goal, built).complete();
+  }
+  Grid shut = g;  // a few hundred cells: every free cell of rows 60 and 61
+  for (int y = 60; y <= 61; ++y)
+    for (int x = 0; x < g.width(); ++x)
+      if (!std::count(goals.begin(), goals.end(), g.id(x, y)) && !std::count(starts.begin(), starts.end(), g.id(x, y)))
+        shut.set_blocked(x, y, true);
+  cache.attach(shut, 8);
+  EXPECT_EQ(cache.stale(), goals.size());
+  EXPECT_EQ(cache.map_dropped(), 0u);
+  // The query right after the change searches only what it cannot do
+  // without (starts the stale tables do not reach); the next ones a budget.
+  cache.begin_query();
+  const std::size_t forced = cache.refresh_stale(goals, starts, 2);
+  EXPECT_EQ(cache.stale(), goals.size() - forced);
+  cache.begin_query();
+  const std::size_t dropped = forced + cache.refresh_stale(goals, starts, 2);
+  EXPECT_GE(dropped, std::min<std::size_t>(goals.size(), forced + 2));
+  EXPECT_EQ(cache.stale(), goals.size() - dropped);
+  // What is searched anew is exact on the new map.
+  const GridMoves now(shut, 8);
+  for (CellId goal : goals) {
+    bool built = false;
+    const auto& t = cache.get(goal, built);
+    if (!built) continue;
+    const auto fresh = DistanceTableBuilder().build(now, goal);
+    for (CellId c = 0; c < CellId(shut.size()); c += 7) ASSERT_EQ(t.at(c), fresh.at(c));
+  }
 }
 
 }  // namespace
