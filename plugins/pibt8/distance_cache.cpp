@@ -54,11 +54,48 @@ void DistanceCache::attach(const Grid& grid, int connectivity, const Lanes& lane
   if (attached_ && f == fingerprint_ && moves_.width() == grid.width() &&
       moves_.height() == grid.height())
     return;
+  const bool same_frame = attached_ && moves_.width() == grid.width() && moves_.height() == grid.height() &&
+                          moves_.connectivity() == connectivity;
   fingerprint_ = f;
   attached_ = true;
-  slots_.clear();
+  if (!same_frame) {
+    slots_.clear();
+    moves_ = GridMoves(grid, connectivity, lanes);
+    held_ = 0;
+    return;
+  }
+  // The same map with cells closed or reopened: the tables read the new
+  // moves from here on, and only those the change touches are updated or
+  // dropped (DistanceTable::update).
+  GridMoves old = std::move(moves_);
   moves_ = GridMoves(grid, connectivity, lanes);
-  held_ = 0;
+  std::vector<CellId> changed;
+  for (CellId c = 0; c < CellId(moves_.size()); ++c)
+    if (old.mask(c) != moves_.mask(c) || old.reverse_mask(c) != moves_.reverse_mask(c)) changed.push_back(c);
+  DistanceTable::RepairScratch scratch;
+  for (auto it = slots_.begin(); it != slots_.end();) {
+    const DistanceTable::Update u =
+        it->second.table ? it->second.table->update(changed, scratch) : DistanceTable::Update::Untouched;
+    const bool many = changed.size() > DistanceTable::kRepairCells;
+    if (u == DistanceTable::Update::Stale && many && it->second.table->is_complete() &&
+        moves_.mask(it->first) != 0) {
+      stale_ += !it->second.stale;
+      it->second.stale = true;
+      just_changed_ = true;
+      ++it;
+      continue;
+    }
+    if (u == DistanceTable::Update::Stale) {
+      stale_ -= it->second.stale;
+      it = slots_.erase(it);
+      --held_;
+      ++map_dropped_;
+      continue;
+    }
+    map_repaired_ += u == DistanceTable::Update::Repaired;
+    map_kept_ += u == DistanceTable::Update::Untouched;
+    ++it;
+  }
 }
 
 std::size_t DistanceCache::bytes() const {
@@ -91,6 +128,31 @@ bool DistanceCache::reserve(const std::vector<CellId>& goals, std::size_t budget
   if (needed > budget_bytes) return false;
   evict(budget_bytes - (needed - kept));
   return true;
+}
+
+std::size_t DistanceCache::refresh_stale(const std::vector<CellId>& goals, const std::vector<CellId>& starts,
+                                         std::size_t budget) {
+  if (stale_ == 0) return 0;
+  // The query right after the change pays for the change already: only the
+  // tables it cannot do without.
+  if (just_changed_) budget = 0;
+  just_changed_ = false;
+  std::size_t dropped = 0;
+  auto drop = [&](CellId g) {
+    const auto it = slots_.find(g);
+    if (it == slots_.end() || !it->second.stale) return;
+    slots_.erase(it);
+    --held_;
+    --stale_;
+    ++dropped;
+    ++map_dropped_;
+  };
+  for (std::size_t i = 0; i < goals.size(); ++i) {  // a start it does not reach: at once
+    const auto it = slots_.find(goals[i]);
+    if (it != slots_.end() && it->second.stale && !it->second.table->reachable(starts[i])) drop(goals[i]);
+  }
+  for (std::size_t i = 0; i < goals.size() && dropped < budget; ++i) drop(goals[i]);
+  return dropped;
 }
 
 const DistanceTable& DistanceCache::get(CellId goal, bool& built) {

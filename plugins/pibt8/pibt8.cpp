@@ -162,6 +162,12 @@ std::int64_t Pibt8Generator::step_cap(const Grid& grid, double longest_distance)
          4 * std::int64_t(std::ceil(longest_distance));
 }
 
+namespace {
+// Stale tables (DistanceCache::refresh_stale) searched again per query: a
+// few hundred milliseconds of eager tables on a 500 x 140 map.
+constexpr std::size_t kStaleTablesPerQuery = 512;
+}  // namespace
+
 Status Pibt8Generator::fetch_tables(const Problem& problem, int connectivity,
                                     const Deadline& deadline,
                                     std::vector<const DistanceTable*>& tables, double& longest,
@@ -170,7 +176,11 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, int connectivity,
   const Query& query = problem.query;
   const auto t0 = std::chrono::steady_clock::now();
   const Lanes& lanes = query.lanes;
+  const std::size_t repaired = cache_.map_repaired(), dropped = cache_.map_dropped();
   cache_.attach(grid, connectivity, lanes);
+  // Tables the map's changes touched (the runner closes and reopens cells).
+  stats["distance_tables_repaired"] = double(cache_.map_repaired() - repaired);
+  stats["distance_tables_dropped"] = double(cache_.map_dropped() - dropped);
   if (const CellId cut = cache_.moves().cut_off(); cut != kNoCell)
     return Status::error(Code::InputError,
                          "one_way_corridors with lane_rows = " +
@@ -180,6 +190,9 @@ Status Pibt8Generator::fetch_tables(const Problem& problem, int connectivity,
                              " cannot reach, or be reached from, the rest of its region "
                              "(a one-wide dead end, or lanes out of step with the aisles)");
   cache_.begin_query();
+  const std::size_t refreshed = cache_.refresh_stale(query.goals, query.starts, kStaleTablesPerQuery);
+  stats["distance_tables_dropped"] += double(refreshed);
+  stats["distance_tables_stale"] = double(cache_.stale());
   // Refuse up front only what cannot fit: the tables kept, plus what a new
   // table holds before it searches (eager tables: all they will hold).
   const std::size_t budget = table_budget();

@@ -475,6 +475,22 @@ TEST_F(RunFloorCli, ABreakdownRunValidatesAgainstItsEventsAndAMovingAgentDoesNot
   EXPECT_NE(bad.output.find("moves while broken down"), std::string::npos) << bad.output;
 }
 
+TEST_F(RunFloorCli, AClosedAreaIsKeptByTheExecutedRunAndAPlainRunEntersIt) {
+  const std::string p = problem("6\n0\n2\n4\n28\n31\n42\n", "4\n6,56\n10,62\n29,13\n48,3\n", "\"teamSize\": 6,\n");
+  const std::string events = write("events.txt", "# the middle columns close, then reopen\n5 block 6 0 3 6\n40 unblock 6 0 3 6\n");
+  const CliRun r = taut("run --problem " + p + " --steps 80 --events " + events + " --out " + tmp("run.json") +
+                        " --delay-prob 0.05");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("map: 2 changes applied"), std::string::npos) << r.output;
+  const CliRun v = taut("validate " + tmp("run.json") + " --events " + events);
+  EXPECT_EQ(v.code, 0) << v.output;
+  const CliRun plain = taut("run --problem " + p + " --steps 80 --out " + tmp("plain.json"));
+  ASSERT_EQ(plain.code, 0) << plain.output;
+  const CliRun bad = taut("validate " + tmp("plain.json") + " --events " + events);
+  EXPECT_EQ(bad.code, 11) << bad.output;
+  EXPECT_NE(bad.output.find("enters closed cell"), std::string::npos) << bad.output;
+}
+
 TEST_F(RunFloorCli, BadFloorInputIsOneLineWithFileAndLine) {
   const std::string p = problem("6\n0\n2\n4\n28\n31\n42\n", "4\n6,56\n10,62\n29,13\n48,3\n", "\"teamSize\": 6,\n");
   for (const auto& [text, says] :
@@ -482,7 +498,8 @@ TEST_F(RunFloorCli, BadFloorInputIsOneLineWithFileAndLine) {
         {"# x\n5 block 14 0\n", "events.txt:2: column 14 is out of range [0, 13]"},
         {"-2 fail 1\n", "events.txt:1: step -2 is out of range"},
         {"5 close 1 1\n", "events.txt:1: unknown event 'close'"},
-        {"5 block 1 1\n", "events.txt:1: taut run does not apply map changes"}}) {
+        {"5 block 10 0 5 1\n", "events.txt:1: width 5 is out of range [1, 4]"},
+        {"5 unblock 1 -1\n", "events.txt:1: row -1 is out of range"}}) {
     const std::string events = write("events.txt", text);
     expect_clean_failure(taut("run --problem " + p + " --steps 20 --events " + events + outputs()), 30, says);
   }
