@@ -312,8 +312,10 @@ Status Pibt8Generator::plan(const Problem& problem, int connectivity, std::int64
   if (lacam) {
     Lacam lacam(pibt, cache_.moves(), priorities, query.goals, seed);
     LacamResult result;
-    LacamLimits limits{options_.max_steps, options_.max_nodes,
-                       std::size_t(options_.search_mb * 1048576.0)};
+    LacamLimits limits;
+    limits.max_depth = options_.max_steps;
+    limits.max_nodes = options_.max_nodes;
+    limits.max_bytes = std::size_t(options_.search_mb * 1048576.0);
     limits.anytime = options_.anytime;
     limits.max_pibt_calls = max_calls;
     limits.relieve = [&] { return cache_.relieve(table_budget()); };
