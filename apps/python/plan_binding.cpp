@@ -100,17 +100,7 @@ py::array_t<std::int64_t> raw_array(const PyPlan& p) {
   return a;
 }
 
-py::list trajectory_arrays(const PyPlan& p) {
-  py::list out;
-  for (const Trajectory& t : p.file.trajectories) {
-    py::array_t<double> a({static_cast<py::ssize_t>(t.waypoints.size()), py::ssize_t(3)});
-    auto v = a.mutable_unchecked<2>();
-    for (std::size_t k = 0; k < t.waypoints.size(); ++k)
-      v(k, 0) = t.waypoints[k].t, v(k, 1) = t.waypoints[k].x, v(k, 2) = t.waypoints[k].y;
-    out.append(a);
-  }
-  return out;
-}
+py::list trajectory_arrays(const PyPlan& p) { return trajectory_list(p.file.trajectories); }
 
 py::dict stats_dict(const PyPlan& p) {
   py::dict d;

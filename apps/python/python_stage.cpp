@@ -13,6 +13,18 @@ namespace py = pybind11;
 
 namespace taut::python {
 
+py::list trajectory_list(const std::vector<Trajectory>& ts) {
+  py::list out;
+  for (const Trajectory& t : ts) {
+    py::array_t<double> a({static_cast<py::ssize_t>(t.waypoints.size()), py::ssize_t(3)});
+    auto v = a.mutable_unchecked<2>();
+    for (std::size_t k = 0; k < t.waypoints.size(); ++k)
+      v(k, 0) = t.waypoints[k].t, v(k, 1) = t.waypoints[k].x, v(k, 2) = t.waypoints[k].y;
+    out.append(a);
+  }
+  return out;
+}
+
 namespace {
 
 // The objects the descriptors' instances call, per kind (PythonStageScope).
@@ -28,18 +40,6 @@ py::array_t<std::int64_t> xy_array(const Grid& g, const std::vector<CellId>& cel
   auto v = a.mutable_unchecked<2>();
   for (std::size_t i = 0; i < cells.size(); ++i) v(i, 0) = g.x_of(cells[i]), v(i, 1) = g.y_of(cells[i]);
   return a;
-}
-
-py::list trajectory_list(const std::vector<Trajectory>& ts) {
-  py::list out;
-  for (const Trajectory& t : ts) {
-    py::array_t<double> a({static_cast<py::ssize_t>(t.waypoints.size()), py::ssize_t(3)});
-    auto v = a.mutable_unchecked<2>();
-    for (std::size_t k = 0; k < t.waypoints.size(); ++k)
-      v(k, 0) = t.waypoints[k].t, v(k, 1) = t.waypoints[k].x, v(k, 2) = t.waypoints[k].y;
-    out.append(a);
-  }
-  return out;
 }
 
 // The answer of `method` as trajectories, or a message saying what is wrong with it.

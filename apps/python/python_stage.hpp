@@ -13,12 +13,16 @@
 #include <pybind11/pybind11.h>
 
 #include <memory>
+#include <vector>
 
 #include "taut/plugin/conflict_resolver.hpp"
 #include "taut/plugin/smoother.hpp"
 #include "taut/runtime/registry.hpp"
 
 namespace taut::python {
+
+// Trajectories as Python sees them: a list of (k, 3) float arrays of t, x, y.
+pybind11::list trajectory_list(const std::vector<Trajectory>& trajectories);
 
 enum class StageKind { Resolver, Smoother };
 

@@ -2,6 +2,8 @@
 // and why they are safe).
 #include "taut/runtime/dependency_executor.hpp"
 
+#include "taut/core/geometry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,23 +11,6 @@
 namespace taut {
 
 namespace {
-
-double point_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const double dx = b.x() - a.x(), dy = b.y() - a.y(), len2 = dx * dx + dy * dy;
-  double t = len2 > 0.0 ? ((p.x() - a.x()) * dx + (p.y() - a.y()) * dy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x() - (a.x() + t * dx), p.y() - (a.y() + t * dy));
-}
-
-double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-double segment_segment(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a), d4 = cross(c, d, b);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return 0.0;
-  return std::min({point_segment(a, c, d), point_segment(b, c, d), point_segment(c, a, b), point_segment(d, a, b)});
-}
 
 // The smallest distance between two polylines (a single point is a polyline).
 double polyline_distance(const std::vector<Vec2>& p, const std::vector<Vec2>& q) {
@@ -37,7 +22,7 @@ double polyline_distance(const std::vector<Vec2>& p, const std::vector<Vec2>& q)
       const Vec2& b = p[std::min(i + 1, p.size() - 1)];
       const Vec2& c = q[j];
       const Vec2& d = q[std::min(j + 1, q.size() - 1)];
-      best = std::min(best, segment_segment(a, b, c, d));
+      best = std::min(best, segment_segment_distance(a, b, c, d));
     }
   return best;
 }

@@ -17,13 +17,6 @@ namespace taut {
 
 namespace {
 
-double point_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * d)).norm();
-}
-
 // Does the disk of radius r moving along the piece come onto a closed cell?
 bool onto(const std::vector<Waypoint>& piece, double r, const std::vector<std::uint8_t>& closed, const Grid& g) {
   for (std::size_t k = 0; k + 1 < piece.size() || k == 0; ++k) {
@@ -38,23 +31,13 @@ bool onto(const std::vector<Waypoint>& piece, double r, const std::vector<std::u
   return false;
 }
 
-double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-double segment_segment(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a), d4 = cross(c, d, b);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return 0.0;
-  return std::min({point_segment(a, c, d), point_segment(b, c, d), point_segment(c, a, b), point_segment(d, a, b)});
-}
-
 // Do two pieces (polylines) come within `reach` of each other?
 bool pieces_near(const std::vector<Waypoint>& p, const std::vector<Waypoint>& q, double reach) {
   for (std::size_t i = 0; i < std::max<std::size_t>(1, p.size() - 1); ++i)
     for (std::size_t j = 0; j < std::max<std::size_t>(1, q.size() - 1); ++j) {
       const Vec2 a = p[i].pos(), b = p[std::min(i + 1, p.size() - 1)].pos();
       const Vec2 c = q[j].pos(), d = q[std::min(j + 1, q.size() - 1)].pos();
-      if (segment_segment(a, b, c, d) < reach + 1e-9) return true;
+      if (segment_segment_distance(a, b, c, d) < reach + 1e-9) return true;
     }
   return false;
 }
@@ -67,7 +50,7 @@ bool still(const RunLoop::PlannedStep& p) {
 
 bool near(const std::vector<Waypoint>& piece, const Vec2& p, double reach) {
   for (std::size_t k = 0; k + 1 < piece.size(); ++k)
-    if (point_segment(p, piece[k].pos(), piece[k + 1].pos()) < reach + 1e-9) return true;
+    if (point_segment_distance(p, piece[k].pos(), piece[k + 1].pos()) < reach + 1e-9) return true;
   return piece.size() == 1 && (piece[0].pos() - p).norm() < reach + 1e-9;
 }
 

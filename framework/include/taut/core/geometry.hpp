@@ -43,6 +43,12 @@ struct Interval {
 };
 TAUT_API std::optional<Interval> unsafe_interval(const RelativeMotion& m, double R);
 
+// Distance from the point p to the segment [a, b].
+TAUT_API double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b);
+
+// Distance between the segments [a, b] and [c, d]; zero if they cross.
+TAUT_API double segment_segment_distance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+
 // Distance from the segment [a, b] to the closed axis-aligned box [lo, hi];
 // zero if they meet.
 TAUT_API double segment_box_distance(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi);
